@@ -1,0 +1,6 @@
+add_subdirectory(solvers/mpsFoamGPU)
+add_subdirectory(utilities/preProcessing/blockParticles)
+add_subdirectory(utilities/postProcessing/sampleFront)
+if(MPS_ENABLE_VTK)
+  add_subdirectory(utilities/postProcessing/toVTK)
+endif()

@@ -1,0 +1,61 @@
+#pragma once
+// The command line of every tool, OpenFOAM style, over Boost.Program_options: single-dash long
+// options (-case DIR, -help, -time 0.1:0.5, -latestTime), the run banner and the closing "End".
+//
+//   int main(int argc, char** argv) {
+//     return mps::runTool(argc, argv, "blockParticles", "Fills 0/ with particles", setup, body);
+//   }
+#include "core/TimeDirectories.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace mps {
+
+class CommandLine {
+ public:
+  CommandLine(std::string toolName, std::string description);
+
+  // Adds -time, -latestTime, -noZero.
+  void addTimeSelection();
+  // Direct access for tool-specific options (names without dashes: "device", "fields").
+  boost::program_options::options_description_easy_init add();
+
+  // Parses; returns false when -help was given (help has been printed to `out`). Throws Error on
+  // an unknown option or a bad value (the message names the option).
+  bool parse(int argc, const char* const* argv, std::ostream& out);
+
+  const std::filesystem::path& caseDir() const;  // -case, default "."
+  TimeSelection timeSelection() const;
+  bool has(const std::string& option) const;
+  template <class T>
+  T get(const std::string& option) const { return variables_[option].as<T>(); }
+
+  const std::string& toolName() const { return toolName_; }
+  const std::string& commandLine() const { return commandLine_; }
+
+ private:
+  std::string toolName_;
+  std::string description_;
+  std::string commandLine_;
+  boost::program_options::options_description options_;
+  boost::program_options::variables_map variables_;
+  std::filesystem::path caseDir_;
+};
+
+// The banner OpenFOAM prints at start: build (version, git commit if known), the command line,
+// date, time, host, PID, case.
+void printBanner(const CommandLine& commandLine, std::ostream& out);
+
+// Runs a tool: parses the command line, prints the banner, calls `body`, prints "End"; catches
+// mps::Error (and std::exception) and prints "--> FOAM FATAL ERROR: ..." style message to stderr
+// with exit status 1. `declare` adds the tool's own options before parsing.
+int runTool(int argc, const char* const* argv, const std::string& toolName, const std::string& description,
+            const std::function<void(CommandLine&)>& declare,
+            const std::function<void(const CommandLine&)>& body);
+
+}  // namespace mps
