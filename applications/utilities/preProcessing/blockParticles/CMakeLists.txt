@@ -1,0 +1,1 @@
+mps_application(blockParticles SOURCES blockParticles.cpp LIBS mpsParticles)

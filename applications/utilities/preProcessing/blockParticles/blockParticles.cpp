@@ -1,0 +1,14 @@
+// blockParticles: fills 0/ of a case with particles from system/blockParticlesDict (the dictionary is
+// documented in libraries/particles/BlockRegions.hpp, the generation in BlockParticles.hpp).
+#include <iostream>
+
+#include "core/CommandLine.hpp"
+#include "particles/BlockParticlesCase.hpp"
+
+int main(int argc, char** argv) {
+  return mps::runTool(
+      argc, argv, "blockParticles",
+      "Fills 0/ with particles on a lattice from system/blockParticlesDict (fluid boxes, tanks, solids)",
+      [](mps::CommandLine&) {},
+      [](const mps::CommandLine& cl) { mps::runBlockParticles(cl.caseDir(), std::cout); });
+}

@@ -1,0 +1,51 @@
+#include "particles/BlockParticlesCase.hpp"
+
+#include "core/Dictionary.hpp"
+#include "core/TimeDirectories.hpp"
+#include "particles/BlockParticles.hpp"
+#include "particles/ParticleFields.hpp"
+
+namespace mps {
+namespace {
+
+// The initial lattice written with every digit unless controlDict asks otherwise.
+constexpr int fullPrecision = 17;
+
+template <int D>
+void generateAndWrite(const std::filesystem::path& caseDir, const Dictionary& dict, std::ostream& out) {
+  const BlockParticles<D> made = generateBlockParticles<D>(dict, out);
+  printReport(made.report, out);
+  writeTimeDirectory(caseDir, "0", particleFields(made.particles), initialWriteOptions(caseDir),
+                     std::nullopt);
+  out << "Wrote " << (caseDir / "0").string() << " (positions U p kind id)\n";
+}
+
+}  // namespace
+
+WriteOptions initialWriteOptions(const std::filesystem::path& caseDir) {
+  WriteOptions options;
+  options.location = "0";
+  options.precision = fullPrecision;
+  const std::filesystem::path controlDict = caseDir / "system" / "controlDict";
+  if (!std::filesystem::exists(controlDict)) return options;
+  const Dictionary control = Dictionary::read(controlDict);
+  options.format = control.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary"
+                       ? WriteFormat::binary
+                       : WriteFormat::ascii;
+  options.precision = control.getOrDefault<int>("writePrecision", fullPrecision);
+  if (options.precision < 1 || options.precision > fullPrecision)
+    throw control.entryError("writePrecision", "must be between 1 and " + std::to_string(fullPrecision) +
+                                                   ", got " + std::to_string(options.precision));
+  return options;
+}
+
+void runBlockParticles(const std::filesystem::path& caseDir, std::ostream& out) {
+  const Dictionary dict = Dictionary::read(caseDir / "system" / "blockParticlesDict");
+  out << "Reading " << dict.name() << '\n';
+  if (readDimension(dict) == 2)
+    generateAndWrite<2>(caseDir, dict, out);
+  else
+    generateAndWrite<3>(caseDir, dict, out);
+}
+
+}  // namespace mps
