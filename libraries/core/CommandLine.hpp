@@ -32,13 +32,17 @@ class CommandLine {
   const std::filesystem::path& caseDir() const;  // -case, default "."
   TimeSelection timeSelection() const;
   bool has(const std::string& option) const;
+  // The value of an option (given or defaulted); an Error naming the option when it has none.
   template <class T>
-  T get(const std::string& option) const { return variables_[option].as<T>(); }
+  T get(const std::string& option) const { return value(option).as<T>(); }
 
   const std::string& toolName() const { return toolName_; }
   const std::string& commandLine() const { return commandLine_; }
 
  private:
+  const boost::program_options::variable_value& value(const std::string& option) const;
+  void printHelp(std::ostream& out) const;
+
   std::string toolName_;
   std::string description_;
   std::string commandLine_;
@@ -52,8 +56,9 @@ class CommandLine {
 void printBanner(const CommandLine& commandLine, std::ostream& out);
 
 // Runs a tool: parses the command line, prints the banner, calls `body`, prints "End"; catches
-// mps::Error (and std::exception) and prints "--> FOAM FATAL ERROR: ..." style message to stderr
-// with exit status 1. `declare` adds the tool's own options before parsing.
+// mps::Error (and any other exception) and prints "\n--> mpsFoam FATAL ERROR:\n<message>\n" to
+// stderr, returning 1; returns 0 after -help. The case folder must exist before `body` runs.
+// `declare` adds the tool's own options before parsing (may be empty).
 int runTool(int argc, const char* const* argv, const std::string& toolName, const std::string& description,
             const std::function<void(CommandLine&)>& declare,
             const std::function<void(const CommandLine&)>& body);

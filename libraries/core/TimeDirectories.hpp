@@ -40,7 +40,11 @@ struct UniformTime {
   long index = 0;       // time-step index
   double deltaT = 0.0;  // the time step that will be used next
 };
+// Writes value and deltaT with 17 significant digits (exact) and `name`, the time folder's name
+// (the last component of timeDir).
 void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time);
+// The same into a folder whose own name is not the time's (the temporary folder of a write).
+void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time, const std::string& name);
 UniformTime readUniformTime(const std::filesystem::path& timeDir);
 bool hasUniformTime(const std::filesystem::path& timeDir);
 

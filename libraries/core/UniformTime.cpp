@@ -1,0 +1,61 @@
+// <time>/uniform/time: the time value, index and next deltaT, for a restart that continues exactly.
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "core/FoamFileHeader.hpp"
+#include "core/TimeDirectories.hpp"
+
+#include <charconv>
+#include <fstream>
+
+namespace mps {
+
+namespace {
+
+std::filesystem::path uniformTimeFile(const std::filesystem::path& timeDir) { return timeDir / "uniform" / "time"; }
+
+// 17 significant digits reproduce a double exactly.
+std::string exact(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace
+
+void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time) {
+  writeUniformTime(timeDir, time, timeDir.filename().string());
+}
+
+void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time, const std::string& name) {
+  const std::filesystem::path file = uniformTimeFile(timeDir);
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) throw Error(file.parent_path().string() + ": cannot create the folder: " + ec.message());
+
+  std::string text = formatFoamFileHeader({"dictionary", "time", name + "/uniform", WriteFormat::ascii});
+  text += "value           " + exact(time.value) + ";\n";
+  text += "name            \"" + name + "\";\n";
+  text += "index           " + std::to_string(time.index) + ";\n";
+  text += "deltaT          " + exact(time.deltaT) + ";\n";
+  text += "\n\n// ************************************************************************* //\n";
+
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw Error(file.string() + ": cannot write the file");
+}
+
+UniformTime readUniformTime(const std::filesystem::path& timeDir) {
+  const Dictionary dictionary = Dictionary::read(uniformTimeFile(timeDir));
+  UniformTime time;
+  time.value = dictionary.get<double>("value");
+  time.index = dictionary.get<long>("index");
+  time.deltaT = dictionary.get<double>("deltaT");
+  return time;
+}
+
+bool hasUniformTime(const std::filesystem::path& timeDir) {
+  return std::filesystem::is_regular_file(uniformTimeFile(timeDir));
+}
+
+}  // namespace mps
