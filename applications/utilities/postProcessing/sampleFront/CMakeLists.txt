@@ -1,0 +1,1 @@
+mps_application(sampleFront SOURCES sampleFront.cpp LIBS mpsSampling)

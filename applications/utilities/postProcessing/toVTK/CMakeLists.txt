@@ -1,0 +1,1 @@
+mps_application(toVTK SOURCES toVTK.cpp LIBS mpsVtk)

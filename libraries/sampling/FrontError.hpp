@@ -1,0 +1,40 @@
+#pragma once
+// FrontError: how far a simulated series is from reference data, and the time shift that brings
+// them closest.
+//
+// Convention: a shift dT moves the simulated series later: the simulated value at time T is compared
+// with the reference at T + dT, i.e. y_sim(T_ref - dT) against y_ref(T_ref). dT > 0 means the
+// simulation runs ahead of the experiment (whose release is not instantaneous) by dT.
+// Only reference points whose T_ref - dT lies within the simulated time range are used (the
+// simulated series is interpolated linearly, never extrapolated); the count is reported.
+#include "sampling/ReferenceSeries.hpp"
+
+#include <cstddef>
+
+namespace mps {
+
+struct ErrorMeasures {
+  std::size_t points = 0;  // reference points used
+  double xMin = 0.0;       // the reference times used: [xMin, xMax]
+  double xMax = 0.0;
+  double rms = 0.0;        // sqrt(mean (y_sim - y_ref)^2); NaN when no point is used
+  double max = 0.0;        // max |y_sim - y_ref|; NaN when no point is used
+};
+
+ErrorMeasures compareWithReference(const Series& simulated, const Series& reference, double shift = 0.0);
+
+struct ShiftSearch {
+  double shiftMin = 0.0;  // the range searched
+  double shiftMax = 0.0;
+  double shift = 0.0;     // the dT of least RMS
+  ErrorMeasures measures; // at that shift
+};
+
+// Scans [shiftMin, shiftMax] in 1000 steps, then refines around the best step by golden-section
+// search to 1e-9 of the range. Shifts that leave no reference point in range are skipped.
+ShiftSearch bestShift(const Series& simulated, const Series& reference, double shiftMin, double shiftMax);
+
+// Steps of the scan in bestShift (also written into error.dat).
+inline constexpr int shiftScanSteps = 1000;
+
+}  // namespace mps

@@ -1,0 +1,104 @@
+#include "sampling/FrontSettings.hpp"
+
+#include "core/Error.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace mps {
+namespace {
+
+std::string vectorText(const std::array<double, 3>& v) {
+  std::ostringstream s;
+  s << "(" << v[0] << " " << v[1] << " " << v[2] << ")";
+  return s.str();
+}
+
+// A direction given as a vector must lie along one coordinate axis of the case: the front and the
+// height are then plain coordinates, and a wall/floor position is one number.
+AxisDirection axisFrom(const Dictionary& dict, const std::string& key, const std::array<double, 3>& v,
+                       int dimension, double origin) {
+  int axis = -1;
+  int nonZero = 0;
+  for (int k = 0; k < 3; ++k)
+    if (v[k] != 0.0) {
+      axis = k;
+      ++nonZero;
+    }
+  if (nonZero != 1)
+    throw dict.entryError(key, vectorText(v) + " is not along a coordinate axis (expected e.g. (1 0 0) or (0 -1 0))");
+  if (axis >= dimension)
+    throw dict.entryError(key, vectorText(v) + " points along z in a 2D case");
+  return AxisDirection{axis, v[axis] > 0.0 ? 1.0 : -1.0, origin};
+}
+
+double positive(const Dictionary& dict, const std::string& key, double value) {
+  if (!(value > 0.0)) throw dict.entryError(key, "must be positive, got " + std::to_string(value));
+  return value;
+}
+
+std::optional<std::filesystem::path> optionalPath(const Dictionary& dict, const std::string& key,
+                                                  const std::filesystem::path& caseDir) {
+  if (!dict.found(key)) return std::nullopt;
+  return caseDir / dict.get<std::string>(key);
+}
+
+}  // namespace
+
+FrontSettings frontSettingsFrom(const Dictionary& dict, int dimension, std::optional<double> caseSpacing,
+                                double gravity, const std::filesystem::path& caseDir) {
+  FrontSettings s;
+  s.dimension = dimension;
+  s.flow = axisFrom(dict, "direction", dict.get<std::array<double, 3>>("direction"), dimension,
+                    dict.get<double>("wall"));
+  const std::array<double, 3> upDefault = dimension == 2 ? std::array<double, 3>{0, 1, 0}
+                                                         : std::array<double, 3>{0, 0, 1};
+  s.up = axisFrom(dict, "up", dict.getOrDefault<std::array<double, 3>>("up", upDefault), dimension,
+                  dict.get<double>("floor"));
+  if (s.up.axis == s.flow.axis) throw dict.entryError("up", "is along the same axis as 'direction'");
+  s.scaling.columnWidth = positive(dict, "columnWidth", dict.get<double>("columnWidth"));
+  s.scaling.columnHeight = positive(dict, "columnHeight", dict.get<double>("columnHeight"));
+  s.scaling.gravity = gravity;
+  if (dict.found("spacing")) {
+    s.spacing = positive(dict, "spacing", dict.get<double>("spacing"));
+  } else if (caseSpacing) {
+    s.spacing = *caseSpacing;
+  } else {
+    throw dict.entryError("spacing", "missing, and no spacing in system/blockParticlesDict (the particle "
+                                     "spacing l0 is needed)");
+  }
+  s.connectDistance = s.spacing * positive(dict, "connectDistance", dict.getOrDefault("connectDistance", 1.5));
+  s.floorLayer = s.spacing * positive(dict, "floorLayer", dict.getOrDefault("floorLayer", 2.0));
+  s.wallLayer = s.spacing * positive(dict, "wallLayer", dict.getOrDefault("wallLayer", 2.0));
+  s.reference = optionalPath(dict, "reference", caseDir);
+  s.heightReference = optionalPath(dict, "heightReference", caseDir);
+  if (dict.found("shiftRange")) {
+    const auto range = dict.get<std::array<double, 2>>("shiftRange");
+    if (!(range[0] < range[1]))
+      throw dict.entryError("shiftRange", "must be (min max) with min < max");
+    s.shiftMin = range[0];
+    s.shiftMax = range[1];
+  }
+  return s;
+}
+
+FrontSettings readFrontSettings(const std::filesystem::path& caseDir, std::ostream& warnings) {
+  const Dictionary dict = Dictionary::read(caseDir / "system" / "sampleFrontDict");
+  dict.warnUnknown({"direction", "wall", "floor", "up", "columnWidth", "columnHeight", "spacing",
+                    "connectDistance", "floorLayer", "wallLayer", "reference", "heightReference", "shiftRange"},
+                   warnings);
+  const Dictionary blocks = Dictionary::read(caseDir / "system" / "blockParticlesDict");
+  const int dimension = blocks.get<int>("dimension");
+  if (dimension != 2 && dimension != 3) throw blocks.entryError("dimension", "must be 2 or 3");
+  std::optional<double> caseSpacing;
+  if (blocks.found("spacing")) caseSpacing = blocks.get<double>("spacing");
+
+  const Dictionary g = Dictionary::read(caseDir / "constant" / "g");
+  const auto gv = g.get<std::array<double, 3>>("value");
+  const double gravity = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);
+  if (!(gravity > 0.0)) throw g.entryError("value", "gravity is zero: the Martin & Moyce scalings need g");
+  return frontSettingsFrom(dict, dimension, caseSpacing, gravity, caseDir);
+}
+
+}  // namespace mps

@@ -1,0 +1,32 @@
+#pragma once
+// The sampleFront tool: for each selected time of a case, the surge front and the residual column
+// height (FrontSampler), in Martin & Moyce's scalings (FrontScaling), written to
+// postProcessing/sampleFront/<firstTime>/front.dat; with reference data in system/sampleFrontDict,
+// their errors and best time shift (FrontError) go to error.dat next to it. Both files are also
+// summarised on the output stream.
+//
+// front.dat columns: Time x_front Z T tau H h   (`#` comment lines before them state the scalings
+// and the front rule).
+#include "core/CommandLine.hpp"
+#include "core/TimeDirectories.hpp"
+#include "sampling/ReferenceSeries.hpp"
+
+#include <filesystem>
+#include <ostream>
+
+namespace mps {
+
+struct SampleFrontResult {
+  std::filesystem::path outputDir;  // postProcessing/sampleFront/<firstTime>
+  Series front;                     // Z(T)
+  Series height;                    // H(tau)
+};
+
+SampleFrontResult sampleFrontCase(const std::filesystem::path& caseDir, const TimeSelection& selection,
+                                  std::ostream& out);
+
+// For main(): the options (-time, -latestTime, -noZero) and the body (prints to std::cout).
+void declareSampleFrontOptions(CommandLine& commandLine);
+void runSampleFront(const CommandLine& commandLine);
+
+}  // namespace mps
