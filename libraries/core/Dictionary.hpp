@@ -8,6 +8,12 @@
 // entries (as a value, or `$sub;` to copy a sub-dictionary), and optional dimension brackets
 // `[0 1 -2 0 0 0 0]` before a value, which are skipped.
 //
+// Details, as in OpenFOAM: a variable is looked up in the current dictionary, then in the ones
+// around it (`$..var` starts one level up, `$../var` too, `$:var` at the top); `N{value}` is a list
+// of N copies of value; a later duplicate key overrides the earlier one, and a sub-dictionary written
+// twice is merged (#inputMode merge); `#includeIfPresent` skips a missing file; a word may hold
+// balanced parentheses (`div(phi,U)`); a list may hold dictionaries, `name { ... }` or `{ ... }`.
+//
 // Example:
 //   p { solver PCG; preconditioner DIC; tolerance 1e-8; maxIter 1000; }
 //   g [0 1 -2 0 0 0 0] (0 -9.81 0);
@@ -50,6 +56,9 @@ class Dictionary {
 
   // The dictionary's scoped name for messages: "system/mpsSolution" or "system/mpsSolution/p".
   const std::string& name() const;
+  // The bare keyword of a sub-dictionary ("p" for system/mpsSolution/p); empty for a file's top
+  // level and for an unnamed `{ ... }` in a list.
+  std::string keyword() const;
 
   bool found(const std::string& key) const;
   bool isDict(const std::string& key) const;
@@ -62,7 +71,8 @@ class Dictionary {
 
   // Typed look-up. Supported T: double, float, int, long, long long, unsigned, std::size_t, bool
   // (true/false/yes/no/on/off), std::string (a word or a quoted string), std::vector<double>,
-  // std::vector<int>, std::vector<std::string>, std::array<double, N> (a list of exactly N numbers).
+  // std::vector<int>, std::vector<std::string> (a list, or the words of a value of several words:
+  // `div(phi,U) Gauss linear;`), std::array<double, N> (a list of exactly N numbers, N = 2 or 3).
   // Errors: missing entry, wrong type, trailing tokens, a number out of range.
   template <class T>
   T get(const std::string& key) const;
@@ -72,6 +82,12 @@ class Dictionary {
   std::string getWord(const std::string& key, const std::vector<std::string>& allowed) const;
   std::string getWordOrDefault(const std::string& key, const std::vector<std::string>& allowed,
                                const std::string& fallback) const;
+  // A list of dictionaries: `regions ( column { type box; } tank { ... } );`. One written
+  // `name { ... }` has keyword() "name" and name() ".../regions/name"; an unnamed `{ ... }` is
+  // named by its index in the list (".../regions/0") and has an empty keyword().
+  std::vector<Dictionary> dictList(const std::string& key) const;
+  // A list of number lists: `points ((0 0) (1 2));`.
+  std::vector<std::vector<double>> numberLists(const std::string& key) const;
 
   // Where an entry was written (file, line, column); an error if the key is missing.
   SourcePosition position(const std::string& key) const;
