@@ -84,6 +84,7 @@ class Parser {
   void directive(const Lexeme& directive, Impl& dictionary);
   void include(const Lexeme& directive, Impl& dictionary, bool optional);
 
+  bool startsCountedList(const Lexeme& word);
   Token tokenOf(const Lexeme& lexeme, Token::Kind kind) const;
   Error errorAt(const Lexeme& lexeme, const std::string& what) const {
     return Error(lexer_.where(lexeme).str() + ": " + what);
@@ -93,6 +94,16 @@ class Parser {
   ParseState& state_;
   bool isIncluded_;
 };
+
+// A count before a list: `3(1 2 3)`, `3{0}`, or OpenFOAM's long-list layout with the count on its
+// own line. A number and a list on one line are two items, as in `arc 1 5 (1.1 0 0)`.
+bool Parser::startsCountedList(const Lexeme& word) {
+  if (!isCount(word.text)) return false;
+  const Lexeme& after = lexer_.peek();
+  if (!after.is('(') && !after.is('{')) return false;
+  const bool adjacent = after.line == word.line && after.column == word.column + static_cast<int>(word.text.size());
+  return adjacent || after.line > word.line;
+}
 
 Token Parser::tokenOf(const Lexeme& lexeme, Token::Kind kind) const {
   Token token;
@@ -181,7 +192,7 @@ std::vector<Token> Parser::parseValue(const Lexeme& keyword, const ValueSite& si
 void Parser::parseItem(const Lexeme& lexeme, std::vector<Token>& out, const ValueSite& site) {
   switch (lexeme.kind) {
     case Lexeme::Kind::word:
-      if (isCount(lexeme.text) && (lexer_.peek().is('(') || lexer_.peek().is('{'))) {
+      if (startsCountedList(lexeme)) {
         out.push_back(parseCountedList(lexeme, site));
       } else {
         out.push_back(tokenOf(lexeme, Token::Kind::word));
@@ -219,7 +230,7 @@ Token Parser::parseList(const Lexeme& opening, const ValueSite& site) {
       Token dictionary = tokenOf(lexeme, Token::Kind::dictionary);
       dictionary.dictionary = parseSubDictionary(lexeme, site.name + "/" + index, site.entry + "." + index, "");
       list.items.push_back(std::move(dictionary));
-    } else if (lexeme.kind == Lexeme::Kind::word && !isCount(lexeme.text) && lexer_.peek().is('{')) {
+    } else if (lexeme.kind == Lexeme::Kind::word && !startsCountedList(lexeme) && lexer_.peek().is('{')) {
       lexer_.next();
       Token dictionary = tokenOf(lexeme, Token::Kind::dictionary);
       dictionary.dictionary = parseSubDictionary(lexeme, site.name + "/" + lexeme.text,
@@ -235,7 +246,8 @@ Token Parser::parseList(const Lexeme& opening, const ValueSite& site) {
 Token Parser::parseCountedList(const Lexeme& count, const ValueSite& site) {
   std::size_t size = 0;
   const char* end = count.text.data() + count.text.size();
-  if (std::from_chars(count.text.data(), end, size).ptr != end) {
+  const auto [stop, status] = std::from_chars(count.text.data(), end, size);
+  if (status != std::errc() || stop != end) {
     throw errorAt(count, "entry '" + site.entry + "': list count '" + count.text + "' is too large");
   }
   const Lexeme opening = lexer_.next();

@@ -142,6 +142,14 @@ TEST_CASE("A counted list holds as many items as its count says", "[Dictionary]"
   CHECK(d.numberLists("d") == std::vector<Numbers>{{1, 2}, {3}});
 }
 
+TEST_CASE("A number and a list on one line are two items, not a counted list", "[Dictionary]") {
+  const Dictionary d = Dictionary::parse("edges (arc 1 5 (1.1 0 0));\nsizes (2 (1 2 3));", "blockMeshDict");
+  // Read as words, the fourth item is found to be a list of three: so '5' was kept as a word.
+  CHECK_THROWS_WITH(d.get<Words>("edges"),
+                    "blockMeshDict:1:16: entry 'edges': expected a word or a quoted string, found a list of 3 items");
+  CHECK_THROWS_WITH(d.numberLists("sizes"), "blockMeshDict:2:8: entry 'sizes': expected a list of numbers, found '2'");
+}
+
 TEST_CASE("A uniform list N{value} is N copies of the value", "[Dictionary]") {
   const Dictionary d = Dictionary::parse("a 4{0.5};\nb 2{(1 2)};\nc 0{7};\nnames 2{wall};", "uniform");
   CHECK(d.get<Numbers>("a") == Numbers{0.5, 0.5, 0.5, 0.5});
