@@ -1,6 +1,10 @@
 # Warnings for project code only (dependencies are included as SYSTEM).
 function(mps_warnings target)
   set(cxx_flags -Wall -Wextra -Wpedantic)
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O3 (GCC bug 105329).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND cxx_flags -Wno-restrict)
+  endif()
   if(MPS_WARNINGS_AS_ERRORS)
     list(APPEND cxx_flags -Werror)
   endif()

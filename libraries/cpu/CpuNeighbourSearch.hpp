@@ -1,0 +1,26 @@
+#pragma once
+// The neighbour search on the CPU: cell keys, a counting sort by key, then the CSR neighbour list
+// (count, scan, fill, sort each row) over the shared cell sweep of NeighbourGrid.hpp. O(N).
+#include "mps/NeighbourGrid.hpp"
+#include "particles/ParticleKind.hpp"
+
+#include <vector>
+
+namespace mps::cpu {
+
+template <int D>
+class CpuNeighbourSearch {
+ public:
+  // Rows are built for fluid and wall particles only (dummies get an empty row: nothing is
+  // computed for them), but every particle can appear as a neighbour.
+  void build(const std::vector<Vec<D>>& x, const std::vector<ParticleKind>& kind, const GridGeometry<D>& grid,
+             double radius);
+  NeighbourList list() const { return {offset_.data(), index_.data()}; }
+  std::size_t pairCount() const { return index_.size(); }
+  std::size_t memoryBytes() const;
+
+ private:
+  std::vector<int> keys_, cellStart_, cellEnd_, sorted_, offset_, index_;
+};
+
+}  // namespace mps::cpu

@@ -1,0 +1,66 @@
+#include "cpu/CpuPressureSolver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
+
+namespace mps::cpu {
+namespace {
+
+template <class Solver>
+LinearSolveReport run(Solver& solver, const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                      double tolerance, int maxIter, LinearSolveReport report) {
+  solver.setTolerance(tolerance);
+  solver.setMaxIterations(maxIter);
+  solver.compute(A);
+  const Eigen::VectorXd guess = x;
+  x = solver.solveWithGuess(b, guess);
+  report.iterations = static_cast<int>(solver.iterations());
+  report.finalResidual = (b - A * x).norm() / b.norm();
+  report.converged = solver.info() == Eigen::Success && report.finalResidual <= tolerance * (1.0 + 1e-6);
+  return report;
+}
+
+}  // namespace
+
+LinearSolveReport solveLinearSystem(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                    const LinearSolverSettings& s) {
+  LinearSolveReport report;
+  report.unknowns = A.rows();
+  const double bNorm = b.norm();
+  if (A.rows() == 0 || bNorm == 0.0) {
+    x.setZero();
+    return report;
+  }
+  report.initialResidual = (b - A * x).norm() / bNorm;
+  const double tolerance = std::max(s.tolerance, s.relTol * report.initialResidual);
+  if (report.initialResidual <= tolerance) {
+    report.finalResidual = report.initialResidual;
+    return report;
+  }
+  using Eigen::Lower;
+  using Eigen::Upper;
+  if (s.solver == LinearSolverType::PCG) {
+    switch (s.preconditioner) {
+      case PreconditionerType::none: {
+        Eigen::ConjugateGradient<SparseMatrix, Lower | Upper, Eigen::IdentityPreconditioner> cg;
+        return run(cg, A, b, x, tolerance, s.maxIter, report);
+      }
+      case PreconditionerType::diagonal: {
+        Eigen::ConjugateGradient<SparseMatrix, Lower | Upper, Eigen::DiagonalPreconditioner<double>> cg;
+        return run(cg, A, b, x, tolerance, s.maxIter, report);
+      }
+      case PreconditionerType::DIC: {
+        Eigen::ConjugateGradient<SparseMatrix, Lower | Upper, Eigen::IncompleteCholesky<double>> cg;
+        return run(cg, A, b, x, tolerance, s.maxIter, report);
+      }
+    }
+  }
+  if (s.preconditioner == PreconditionerType::none) {
+    Eigen::BiCGSTAB<SparseMatrix, Eigen::IdentityPreconditioner> bicg;
+    return run(bicg, A, b, x, tolerance, s.maxIter, report);
+  }
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> bicg;
+  return run(bicg, A, b, x, tolerance, s.maxIter, report);
+}
+
+}  // namespace mps::cpu

@@ -1,0 +1,72 @@
+#pragma once
+// The seam between the time loop and the hardware: the stages of one MPS step, which the CPU backend
+// runs as OpenMP loops and the GPU backend as kernels, both over the same per-particle formulas
+// (ParticleOperators.hpp, PressureMatrix.hpp). The time loop (Simulation) calls them in the order of
+// mps-equations.md section 5 and times each phase.
+#include "core/Vec.hpp"
+#include "mps/MethodParameters.hpp"
+#include "mps/NeighbourGrid.hpp"
+#include "mps/StepPlan.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace mps {
+
+struct DensityStats {
+  double meanError = 0.0;  // mean |n - n0| / n0 over interior fluid particles
+  double maxError = 0.0;
+  long surfaceCount = 0;   // fluid and wall particles on the free surface
+  long unknowns = 0;       // pressure unknowns
+};
+
+struct LinearSolveReport {
+  double initialResidual = 0.0;  // |b - A x0| / |b| with the warm start x0
+  double finalResidual = 0.0;
+  int iterations = 0;
+  bool converged = true;
+  long unknowns = 0;
+};
+
+struct StateCheck {
+  double maxSpeed = 0.0;       // over fluid particles
+  double kineticEnergy = 0.0;  // sum over fluid of |u|^2 / 2 (times the particle mass by the caller)
+  long firstNonFinite = -1;    // first particle (input order) with a NaN or Inf position, velocity or pressure
+  long firstOutside = -1;      // first particle (input order) outside the domain box
+};
+
+template <int D>
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+
+  // Takes the particles (positions, velocities, pressures, kinds) and the neighbour-grid box.
+  virtual void setParticles(const ParticleSet<D>& particles, const GridGeometry<D>& grid) = 0;
+  // Copies positions, velocities and pressures back, in the order given to setParticles.
+  virtual void getParticles(ParticleSet<D>& particles) = 0;
+  // Keeps a copy of positions, velocities and pressures; rollback() restores it (the last good state
+  // of a diverging step).
+  virtual void checkpoint() = 0;
+  virtual void rollback() = 0;
+
+  virtual void buildNeighbours() = 0;        // at the current positions
+  virtual void startOfStepRates() = 0;       // n^k and (Dn/Dt)^k (ECS)
+  virtual void predict(double dt) = 0;       // u* = u + dt (g + nu lap u), r* = r + dt u*  (fluid)
+  virtual void collide(double dt) = 0;       // collision model on u*, r*
+  virtual DensityStats numberDensityAndSurface() = 0;  // n*, free-surface flags, pressure unknowns
+  virtual void assemblePressureEquation(double dt) = 0;
+  virtual LinearSolveReport solvePressure() = 0;  // warm start from the last pressure
+  virtual void equationOfState() = 0;        // weakly compressible pressure
+  virtual void correct(double dt) = 0;       // clamp, p_hat, gradient, u^{k+1}, r^{k+1}
+  virtual StateCheck check(const Vec<D>& boxMin, const Vec<D>& boxMax) = 0;
+
+  // Waits for queued device work (so that phase timers measure it).
+  virtual void synchronize() {}
+  // Bytes of memory the backend holds for the particles (device memory on the GPU).
+  virtual std::size_t memoryBytes() const = 0;
+};
+
+}  // namespace mps

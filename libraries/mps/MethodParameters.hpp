@@ -1,0 +1,56 @@
+#pragma once
+// Everything the per-particle formulas need, as one plain struct that is copied to the device as a
+// kernel argument: the two kernels with their lattice constants, the chosen models as enums, and
+// the physical constants. Built once from MethodSettings.
+#include "core/HostDevice.hpp"
+#include "core/Vec.hpp"
+#include "mps/Kernel.hpp"
+#include "mps/LatticeConstants.hpp"
+#include "mps/MethodSettings.hpp"
+
+namespace mps {
+
+template <int D>
+struct MethodParameters {
+  double l0 = 0.0;
+  Kernel small;    // number density, HS source, gradient (re = numberDensityRadius l0)
+  Kernel large;    // Laplacian (re = laplacianRadius l0)
+  LatticeConstants smallLattice;
+  LatticeConstants largeLattice;
+  double searchRadius = 0.0;  // the largest radius: the neighbour list holds pairs closer than this
+
+  LaplacianModel laplacian = LaplacianModel::HLlattice;
+  double laplacianScale = 0.0;   // Laplacian = laplacianScale * sum weight(r) (phi_j - phi_i)
+  GradientModel gradient = GradientModel::antisymmetric;
+  double gradientScale = 0.0;    // d / n0 (small)
+  SourceModel source = SourceModel::HSECS;
+  double divergenceScale = 0.0;  // c in  div u = -c * Dn/Dt  (1/n0 published, d/sum(-w' r) lattice)
+  double relaxation = 0.2;
+  double compressibility = 0.0;  // kappa [1/Pa]; 0 = none
+  bool compressibleSource = false;  // + kappa p^k / dt^2 on the right-hand side (paper eq. 20)
+  double beta = 0.97;
+  bool neighbourCountRule = false;
+  double neighbourCountRatio = 0.85;
+  bool collision = false;
+  double collisionDistance = 0.0;  // [m]
+  double restitution = 0.2;
+  bool clampNegativePressure = true;
+  bool weaklyCompressible = false;
+  double soundSpeed = 20.0;
+  double eosExponent = 7.0;
+  double rho = 1000.0;
+  double nu = 0.0;
+  Vec<D> g{};
+
+  // The Laplacian weight of a pair at distance r (0 outside the large radius).
+  MPS_HD double laplacianWeight(double r) const {
+    if (r >= large.re) return 0.0;
+    if (laplacian == LaplacianModel::standard) return laplacianScale * large.w(r);
+    return laplacianScale * higherOrderLaplacianWeight<D>(large, r);
+  }
+};
+
+template <int D>
+MethodParameters<D> makeMethodParameters(const MethodSettings& settings);
+
+}  // namespace mps

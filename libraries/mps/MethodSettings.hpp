@@ -1,0 +1,103 @@
+#pragma once
+// The method as chosen by a case: system/mpsSchemes, system/mpsSolution (p), constant/transportProperties
+// and constant/g, read once, checked before any work starts.
+//
+// system/mpsSchemes (every entry optional; defaults shown):
+//   kernel               rational;   // gaussian cubicSpline quartic piecewiseQuadratic rational monaghanSpline
+//   numberDensityRadius  2.1;        // re/l0 for the number density, the HS source and the gradient (>= 1)
+//   laplacianRadius      3.1;        // re/l0 for the Laplacian (pressure matrix, viscosity) (>= 1)
+//   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
+//   gradient             antisymmetric;  // standard | CMPS | antisymmetric
+//   laplacian            HL-lattice; // standard | HL | HL-lattice
+//   source               HS-ECS;     // PND | HS | HS-ECS
+//   sourceNormalisation  lattice;    // published (1/n0) | lattice (exact divergence on the lattice)
+//   relaxation           0.2;        // gamma of the PND source, in (0, 1]
+//   compressibility      diagonal;   // none | diagonal | compressible (paper eq. 20)
+//   compressibilityCoefficient 0.45e-9;  // kappa [1/Pa] = 1/(rho c^2)
+//   freeSurface { beta 0.97; neighbourCountRule off; neighbourCountRatio 0.85; }
+//   collision { model none; distance 0.5; restitution 0.2; }   // model none | Lee2011
+//   negativePressure     clamp;      // clamp | keep
+//   weaklyCompressible { soundSpeed 20; exponent 7; }           // pressure weaklyCompressible only
+//   spacing              <l0>;       // optional: else system/blockParticlesDict's spacing
+//   dimension            2;          // optional: else system/blockParticlesDict's dimension
+//   domain { min (..); max (..); }   // optional: the box particles must stay in (see Simulation.cpp)
+//
+// system/mpsSolution:
+//   p { solver PCG; preconditioner diagonal; tolerance 1e-8; relTol 0; maxIter 1000; }
+//   solver: PCG | BiCGStab; preconditioner: none | diagonal | DIC. Residuals are |b - Ax|_2 / |b|_2.
+#include "core/Dictionary.hpp"
+#include "mps/Kernel.hpp"
+
+#include <array>
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace mps {
+
+enum class PressureModel { implicit, weaklyCompressible };
+enum class GradientModel { standard, CMPS, antisymmetric };
+enum class LaplacianModel { standard, HL, HLlattice };
+enum class SourceModel { PND, HS, HSECS };
+enum class SourceNormalisation { published, lattice };
+enum class CompressibilityModel { none, diagonal, compressible };
+enum class CollisionModel { none, Lee2011 };
+enum class LinearSolverType { PCG, BiCGStab };
+enum class PreconditionerType { none, diagonal, DIC };
+
+struct LinearSolverSettings {
+  LinearSolverType solver = LinearSolverType::PCG;
+  PreconditionerType preconditioner = PreconditionerType::diagonal;
+  double tolerance = 1e-8;
+  double relTol = 0.0;
+  int maxIter = 1000;
+};
+
+struct MethodSettings {
+  int dimension = 2;
+  double spacing = 0.0;  // l0 [m]
+  KernelType kernel = KernelType::rational;
+  double numberDensityRadius = 2.1;
+  double laplacianRadius = 3.1;
+  PressureModel pressure = PressureModel::implicit;
+  GradientModel gradient = GradientModel::antisymmetric;
+  LaplacianModel laplacian = LaplacianModel::HLlattice;
+  SourceModel source = SourceModel::HSECS;
+  SourceNormalisation sourceNormalisation = SourceNormalisation::lattice;
+  double relaxation = 0.2;
+  CompressibilityModel compressibility = CompressibilityModel::diagonal;
+  double compressibilityCoefficient = 0.45e-9;
+  double beta = 0.97;
+  bool neighbourCountRule = false;
+  double neighbourCountRatio = 0.85;
+  CollisionModel collision = CollisionModel::none;
+  double collisionDistance = 0.5;
+  double restitution = 0.2;
+  bool clampNegativePressure = true;
+  double soundSpeed = 20.0;
+  double eosExponent = 7.0;
+  // transportProperties and g
+  double rho = 1000.0;
+  double nu = 1e-6;
+  std::array<double, 3> g{0.0, -9.81, 0.0};
+  LinearSolverSettings linearSolver;
+};
+
+// Reads the case's dictionaries; `dimension` comes from the particles. Throws Error naming the file,
+// entry and allowed values for anything out of range; warns about unknown entries on `log`.
+MethodSettings readMethodSettings(const std::filesystem::path& caseDir, int dimension, std::ostream& log);
+
+// The same, from dictionaries already read (for tests).
+MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& solution,
+                                  const Dictionary& transport, const Dictionary& gravity, double spacing,
+                                  int dimension, std::ostream& log);
+
+// Model names for the log.
+std::string describe(const MethodSettings& settings);
+const std::string& modelName(GradientModel m);
+const std::string& modelName(LaplacianModel m);
+const std::string& modelName(SourceModel m);
+const std::string& modelName(LinearSolverType m);
+const std::string& modelName(PreconditionerType m);
+
+}  // namespace mps

@@ -1,0 +1,165 @@
+#pragma once
+// The MPS operators for one particle i, written once for both backends (the CPU loops over i, the
+// GPU runs one thread per i). Formulas and signs: mps-equations.md (r_ij = r_j - r_i,
+// u_ij = u_j - u_i); every neighbour within the operator's own radius takes part unless a comment
+// says otherwise.
+#include "core/HostDevice.hpp"
+#include "core/Vec.hpp"
+#include "mps/MethodParameters.hpp"
+#include "mps/NeighbourGrid.hpp"
+#include "particles/ParticleKind.hpp"
+
+namespace mps {
+
+// n_i = sum_j w(|r_ij|), all kinds (section 1).
+template <int D>
+MPS_HD inline double numberDensity(int i, const Vec<D>* x, NeighbourList nb, const Kernel& k) {
+  double n = 0.0;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) n += k.w(norm(x[nb[m]] - x[i]));
+  return n;
+}
+
+// N_i: neighbours closer than re (the auxiliary free-surface test, section 5).
+template <int D>
+MPS_HD inline int neighbourCount(int i, const Vec<D>* x, NeighbourList nb, double re) {
+  int c = 0;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) c += norm2(x[nb[m]] - x[i]) < re * re;
+  return c;
+}
+
+// (Dn/Dt)_i = sum_j w'(r) (r_ij . u_ij) / r (section 4b): positive when the particles approach.
+template <int D>
+MPS_HD inline double numberDensityRate(int i, const Vec<D>* x, const Vec<D>* u, NeighbourList nb, const Kernel& k) {
+  double rate = 0.0;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    const Vec<D> rij = x[j] - x[i];
+    const double r = norm(rij);
+    if (r < k.re) rate += k.dw(r) * dot(rij, u[j] - u[i]) / r;
+  }
+  return rate;
+}
+
+// The explicit acceleration of a fluid particle: g + nu <lap u> (section 5, step 1). The viscous
+// sum runs over every neighbour (walls and dummies have u = 0: no slip).
+template <int D>
+MPS_HD inline Vec<D> explicitAcceleration(int i, const Vec<D>* x, const Vec<D>* u, NeighbourList nb,
+                                          const MethodParameters<D>& p, bool viscous) {
+  Vec<D> a = p.g;
+  if (viscous) {
+    Vec<D> lap = Vec<D>::zero();
+    for (int m = nb.begin(i); m < nb.end(i); ++m) {
+      const int j = nb[m];
+      lap += p.laplacianWeight(norm(x[j] - x[i])) * (u[j] - u[i]);
+    }
+    a += p.nu * lap;
+  }
+  return a;
+}
+
+// The free-surface test on n* (section 5): n* < beta n0, and, with the neighbour-count rule,
+// also N < ratio N0.
+template <int D>
+MPS_HD inline bool isFreeSurface(double n, int count, const MethodParameters<D>& p) {
+  const bool low = n < p.beta * p.smallLattice.n0;
+  if (!p.neighbourCountRule) return low;
+  return low && count < p.neighbourCountRatio * p.smallLattice.neighbourCount;
+}
+
+// p_hat_i = min(p_i, p_j) over pressure-carrying neighbours within the gradient radius (section 2).
+template <int D>
+MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const double* pr, const ParticleKind* kind,
+                                              NeighbourList nb, double re) {
+  double pmin = pr[i];
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    if (carriesPressure(kind[j]) && norm2(x[j] - x[i]) < re * re && pr[j] < pmin) pmin = pr[j];
+  }
+  return pmin;
+}
+
+// <grad p>_i (section 2), over fluid and wall neighbours (dummies carry no pressure):
+//   standard       (d/n0) sum (p_j - p_hat_i) r_ij w / r^2                 (Koshizuka 1998)
+//   CMPS           (d/n0) sum [(p_i + p_j) - (p_hat_i + p_hat_j)] r_ij w / r^2  (Khayyer & Gotoh 2008)
+//   antisymmetric  (d/n0) sum (p_i + p_j) r_ij w / r^2
+// The antisymmetric form is ours: its pair terms are antisymmetric (momentum is conserved, like
+// CMPS), and since sum r_ij w / r^2 = 0 on a regular lattice it equals sum (p_j - p_i) r_ij w / r^2
+// there, which is exact for a linear pressure (published CMPS gives zero for hydrostatic pressure on
+// a lattice). With p >= 0 every pair term is repulsive, which is what keeps the standard form stable.
+template <int D>
+MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, const double* pHat,
+                                      const ParticleKind* kind, NeighbourList nb, const MethodParameters<D>& p) {
+  Vec<D> grad = Vec<D>::zero();
+  const double re2 = p.small.re * p.small.re;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    if (!carriesPressure(kind[j])) continue;
+    const Vec<D> rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 >= re2) continue;
+    double bracket = 0.0;
+    switch (p.gradient) {
+      case GradientModel::standard: bracket = pr[j] - pHat[i]; break;
+      case GradientModel::CMPS: bracket = (pr[i] + pr[j]) - (pHat[i] + pHat[j]); break;
+      case GradientModel::antisymmetric: bracket = pr[i] + pr[j]; break;
+    }
+    grad += (bracket * p.small.w(sqrt(r2)) / r2) * rij;
+  }
+  return p.gradientScale * grad;
+}
+
+// Collision model (Lee et al. 2011, as in mps-equations.md section 5): for each approaching pair
+// closer than the collision distance, the velocity change of i, with equal masses; a wall or dummy
+// neighbour is immovable. Jacobi form (reads the old velocities) so that both backends agree.
+template <int D>
+MPS_HD inline Vec<D> collisionVelocityChange(int i, const Vec<D>* x, const Vec<D>* u, const ParticleKind* kind,
+                                             NeighbourList nb, const MethodParameters<D>& p) {
+  Vec<D> du = Vec<D>::zero();
+  const double d2 = p.collisionDistance * p.collisionDistance;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    const Vec<D> rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 >= d2 || r2 == 0.0) continue;
+    const Vec<D> e = (1.0 / sqrt(r2)) * rij;
+    const double approach = dot(u[i] - u[j], e);
+    if (approach <= 0.0) continue;
+    const double massShare = isFluid(kind[j]) ? 0.5 : 1.0;  // m_j / (m_i + m_j); immovable wall: 1
+    du -= ((1.0 + p.restitution) * massShare * approach) * e;
+  }
+  return du;
+}
+
+// The right-hand side S of the pressure equation -(1/rho) lap p + (kappa/dt^2) p = S (section 4),
+// positive under compression. dndt* and n* at the predicted positions; nPrev, dndtPrev at the start
+// of the step (ECS only); pPrev the last pressure (compressible model only).
+template <int D>
+MPS_HD inline double pressureSource(double nStar, double dndtStar, double nPrev, double dndtPrev, double pPrev,
+                                    double dt, const MethodParameters<D>& p) {
+  const double n0 = p.smallLattice.n0;
+  double s = 0.0;
+  switch (p.source) {
+    case SourceModel::PND: s = p.relaxation * (nStar - n0) / (n0 * dt * dt); break;
+    case SourceModel::HS: s = p.divergenceScale * dndtStar / dt; break;
+    case SourceModel::HSECS: {
+      // ECS (Khayyer & Gotoh 2011, section 4c): S = (beta* + |alpha| beta + |beta| alpha) / dt^2.
+      const double alpha = (nPrev - n0) / n0;
+      const double beta = dt * p.divergenceScale * dndtPrev;
+      s = p.divergenceScale * dndtStar / dt + (fabs(alpha) * beta + fabs(beta) * alpha) / (dt * dt);
+      break;
+    }
+  }
+  if (p.compressibleSource) s += p.compressibility * pPrev / (dt * dt);
+  return s;
+}
+
+// Weakly compressible pressure (paper eq. 19, section 6): p = rho c0^2 / gamma ((n/n0)^gamma - 1),
+// negative values set to 0.
+template <int D>
+MPS_HD inline double equationOfState(double n, const MethodParameters<D>& p) {
+  const double ratio = n / p.smallLattice.n0;
+  const double pr = p.rho * p.soundSpeed * p.soundSpeed / p.eosExponent * (pow(ratio, p.eosExponent) - 1.0);
+  return pr > 0.0 ? pr : 0.0;
+}
+
+}  // namespace mps

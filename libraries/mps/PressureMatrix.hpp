@@ -1,0 +1,56 @@
+#pragma once
+// The pressure equation's matrix, one row at a time, assembled directly in compressed sparse rows
+// (count, scan, fill) by both backends; never dense. Koshizuka form (mps-equations.md section 4):
+//   a_ij = -lapWeight(r_ij) / rho for each unknown neighbour j within the Laplacian radius,
+//   a_ii = sum over fluid and wall neighbours of lapWeight / rho  +  kappa / dt^2.
+// Unknowns are the fluid and wall particles that are not on the free surface (equation[i] >= 0).
+// A surface neighbour (p = 0, Dirichlet) adds to a_ii only, which keeps the matrix symmetric;
+// dummies are in neither. Columns come out ascending when the neighbour list is sorted and
+// equation numbers increase with the particle index.
+#include "core/HostDevice.hpp"
+#include "mps/MethodParameters.hpp"
+#include "mps/NeighbourGrid.hpp"
+#include "particles/ParticleKind.hpp"
+
+namespace mps {
+
+template <int D>
+MPS_HD inline int pressureRowLength(int i, const Vec<D>* x, const int* equation, NeighbourList nb,
+                                    const MethodParameters<D>& p) {
+  int length = 1;
+  const double re2 = p.large.re * p.large.re;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    length += equation[j] >= 0 && norm2(x[j] - x[i]) < re2;
+  }
+  return length;
+}
+
+// Writes the row of unknown i into cols/values (pressureRowLength entries).
+template <int D>
+MPS_HD inline void fillPressureRow(int i, const Vec<D>* x, const ParticleKind* kind, const int* equation,
+                                   NeighbourList nb, const MethodParameters<D>& p, double dt, int* cols,
+                                   double* values) {
+  double diagonal = p.compressibility / (dt * dt);
+  int k = 0;
+  int diagonalSlot = -1;
+  const double re2 = p.large.re * p.large.re;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    if (!carriesPressure(kind[j])) continue;
+    const double r2 = norm2(x[j] - x[i]);
+    if (r2 >= re2) continue;
+    const double a = p.laplacianWeight(sqrt(r2)) / p.rho;
+    diagonal += a;
+    if (equation[j] < 0) continue;
+    if (diagonalSlot < 0 && j > i) diagonalSlot = k++;
+    cols[k] = equation[j];
+    values[k] = -a;
+    ++k;
+  }
+  if (diagonalSlot < 0) diagonalSlot = k;
+  cols[diagonalSlot] = equation[i];
+  values[diagonalSlot] = diagonal;
+}
+
+}  // namespace mps

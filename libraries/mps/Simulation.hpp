@@ -1,0 +1,44 @@
+#pragma once
+// The time loop of mpsFoamGPU: reads the case, builds the step from it, marches through time with a
+// backend, logs each step OpenFOAM-style, writes time folders, and stops a diverging run with a
+// diagnosis after writing the last good time.
+#include "mps/Backend.hpp"
+#include "mps/MethodSettings.hpp"
+#include "mps/RunControl.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+template <int D>
+using BackendFactory = std::function<std::unique_ptr<Backend<D>>(const MethodParameters<D>&, const StepPlan&,
+                                                                  const LinearSolverSettings&)>;
+
+struct PhaseTime {
+  std::string phase;
+  double seconds = 0.0;
+};
+
+struct RunSummary {
+  long steps = 0;
+  double endTime = 0.0;
+  std::size_t particles = 0;
+  double wallSeconds = 0.0;
+  long solverIterations = 0;
+  std::size_t memoryBytes = 0;
+  std::vector<PhaseTime> phases;  // in step order
+};
+
+// The case's dimension: `dimension` in system/mpsSchemes, else in system/blockParticlesDict.
+int caseDimension(const std::filesystem::path& caseDir);
+
+template <int D>
+RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFactory<D>& makeBackend, std::ostream& log);
+
+}  // namespace mps
