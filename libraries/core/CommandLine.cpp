@@ -43,7 +43,16 @@ bool CommandLine::parse(int argc, const char* const* argv, std::ostream& out) {
   for (int i = 1; i < argc; ++i) commandLine_.append(1, ' ').append(quotedIfNeeded(argv[i]));
   variables_.clear();
   try {
-    po::store(po::command_line_parser(argc, argv).options(options_).style(optionStyle).run(), variables_);
+    const po::parsed_options parsed =
+        po::command_line_parser(argc, argv).options(options_).style(optionStyle).run();
+    // Without short options, an unknown "-cse" arrives as a positional argument; tools take none.
+    const auto unexpected = po::collect_unrecognized(parsed.options, po::include_positional);
+    if (!unexpected.empty()) {
+      const std::string& first = unexpected.front();
+      throw Error(toolName_ + ": " + (first.starts_with('-') ? "unknown option '" : "unexpected argument '") + first +
+                  "' (see '" + toolName_ + " -help')");
+    }
+    po::store(parsed, variables_);
     po::notify(variables_);
   } catch (const po::error& e) {
     throw Error(toolName_ + ": " + e.what() + " (see '" + toolName_ + " -help')");
