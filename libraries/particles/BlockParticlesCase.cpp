@@ -34,8 +34,9 @@ WriteOptions initialWriteOptions(const std::filesystem::path& caseDir) {
                        : WriteFormat::ascii;
   options.precision = control.getOrDefault<int>("writePrecision", fullPrecision);
   if (options.precision < 1 || options.precision > fullPrecision)
-    throw control.entryError("writePrecision", "must be between 1 and " + std::to_string(fullPrecision) +
-                                                   ", got " + std::to_string(options.precision));
+    throw control.entryError("writePrecision", std::string("must be between 1 and ") +
+                                                   std::to_string(fullPrecision) + ", got " +
+                                                   std::to_string(options.precision));
   return options;
 }
 

@@ -24,8 +24,8 @@ template <int D>
 Vec<D> readVector(const Dictionary& region, const std::string& key) {
   const auto values = region.get<std::vector<double>>(key);
   if (values.size() != static_cast<std::size_t>(D))
-    throw region.entryError(key, "expected " + std::to_string(D) + " components (a " + std::to_string(D) +
-                                     "D case), got " + std::to_string(values.size()));
+    throw region.entryError(key, std::string("expected ") + std::to_string(D) + " components (a " +
+                                     std::to_string(D) + "D case), got " + std::to_string(values.size()));
   Vec<D> v;
   for (int k = 0; k < D; ++k) v[k] = values[k];
   return v;
@@ -72,8 +72,8 @@ CellBox<D> readBox(const Dictionary& region, const std::string& name, double l0)
 int readLayers(const Dictionary& region, const std::string& key, int fallback, int least) {
   const int layers = region.getOrDefault<int>(key, fallback);
   if (layers < least)
-    throw region.entryError(key,
-                            "must be at least " + std::to_string(least) + ", got " + std::to_string(layers));
+    throw region.entryError(
+        key, std::string("must be at least ") + std::to_string(least) + ", got " + std::to_string(layers));
   return layers;
 }
 
@@ -143,7 +143,7 @@ const char* regionTypeName(RegionType type) {
 int readDimension(const Dictionary& dict) {
   const int dimension = dict.get<int>("dimension");
   if (dimension != 2 && dimension != 3)
-    throw dict.entryError("dimension", "must be 2 or 3, got " + std::to_string(dimension));
+    throw dict.entryError("dimension", std::string("must be 2 or 3, got ") + std::to_string(dimension));
   return dimension;
 }
 
@@ -151,12 +151,13 @@ template <int D>
 BlockParticlesSpec<D> readBlockRegions(const Dictionary& dict, std::ostream& warnings) {
   dict.warnUnknown({"dimension", "spacing", "regions"}, warnings);
   if (readDimension(dict) != D)
-    throw dict.entryError("dimension", "expected " + std::to_string(D) + " for a " + std::to_string(D) +
-                                           "D generator, got " + std::to_string(readDimension(dict)));
+    throw dict.entryError("dimension", std::string("expected ") + std::to_string(D) + " for a " +
+                                           std::to_string(D) + "D generator, got " +
+                                           std::to_string(readDimension(dict)));
   BlockParticlesSpec<D> spec;
   spec.spacing = dict.get<double>("spacing");
   if (!(spec.spacing > 0.0) || !std::isfinite(spec.spacing))
-    throw dict.entryError("spacing", "must be a positive length, got " + number(spec.spacing));
+    throw dict.entryError("spacing", std::string("must be a positive length, got ") + number(spec.spacing));
   const Dictionary& regions = dict.subDict("regions");
   for (const std::string& name : regions.keys()) {
     if (!regions.isDict(name))

@@ -19,7 +19,8 @@ namespace {
 
 // A blockParticlesDict whose regions sit one per line from line 5 on, so errors have known lines.
 Dictionary dictionaryOf(int dimension, const std::string& spacing, const std::vector<std::string>& regions) {
-  std::string text = "dimension " + std::to_string(dimension) + ";\nspacing " + spacing + ";\nregions\n{\n";
+  std::string text =
+      std::string("dimension ") + std::to_string(dimension) + ";\nspacing " + spacing + ";\nregions\n{\n";
   for (const auto& r : regions) text += r + "\n";
   text += "}\n";
   return Dictionary::parse(text, "system/blockParticlesDict");
@@ -221,7 +222,7 @@ TEST_CASE("The report lists every region and ends with the total per kind") {
   std::ostringstream out;
   printReport(made.report, out);
   CHECK_THAT(out.str(), Contains("tank") && Contains("water") &&
-                            Contains("Particles: " + std::to_string(made.particles.size()) +
+                            Contains(std::string("Particles: ") + std::to_string(made.particles.size()) +
                                      " (fluid 200, wall 102, dummy 216)"));
 }
 
