@@ -14,7 +14,8 @@ namespace {
 // Long options only, with one dash (or two), value after a space or '='; no abbreviations, so
 // that a typo is an error rather than a guess.
 constexpr int optionStyle = po::command_line_style::allow_long | po::command_line_style::allow_long_disguise |
-                            po::command_line_style::long_allow_next | po::command_line_style::long_allow_adjacent;
+                            po::command_line_style::long_allow_next |
+                            po::command_line_style::long_allow_adjacent;
 
 std::string quotedIfNeeded(const std::string& argument) {
   if (!argument.empty() && argument.find_first_of(" \t\"'") == std::string::npos) return argument;
@@ -49,8 +50,8 @@ bool CommandLine::parse(int argc, const char* const* argv, std::ostream& out) {
     const auto unexpected = po::collect_unrecognized(parsed.options, po::include_positional);
     if (!unexpected.empty()) {
       const std::string& first = unexpected.front();
-      throw Error(toolName_ + ": " + (first.starts_with('-') ? "unknown option '" : "unexpected argument '") + first +
-                  "' (see '" + toolName_ + " -help')");
+      throw Error(toolName_ + ": " + (first.starts_with('-') ? "unknown option '" : "unexpected argument '") +
+                  first + "' (see '" + toolName_ + " -help')");
     }
     po::store(parsed, variables_);
     po::notify(variables_);
@@ -66,7 +67,9 @@ bool CommandLine::parse(int argc, const char* const* argv, std::ostream& out) {
 }
 
 void CommandLine::printHelp(std::ostream& out) const {
-  out << "\nUsage: " << toolName_ << " [OPTIONS]\n\n" << description_ << "\n\n" << "Options:\n";
+  out << "\nUsage: " << toolName_ << " [OPTIONS]\n\n"
+      << description_ << "\n\n"
+      << "Options:\n";
   std::vector<std::pair<std::string, std::string>> rows;
   std::size_t width = 0;
   for (const auto& option : options_.options()) {

@@ -34,7 +34,9 @@ class CommandLine {
   bool has(const std::string& option) const;
   // The value of an option (given or defaulted); an Error naming the option when it has none.
   template <class T>
-  T get(const std::string& option) const { return value(option).as<T>(); }
+  T get(const std::string& option) const {
+    return value(option).as<T>();
+  }
 
   const std::string& toolName() const { return toolName_; }
   const std::string& commandLine() const { return commandLine_; }

@@ -16,18 +16,24 @@ static_assert(std::endian::native == std::endian::little, "binary field files as
 
 std::size_t FieldData::size() const {
   switch (type) {
-    case Type::vector: return values.size() / 3;
-    case Type::label: return labels.size();
-    case Type::scalar: break;
+    case Type::vector:
+      return values.size() / 3;
+    case Type::label:
+      return labels.size();
+    case Type::scalar:
+      break;
   }
   return values.size();
 }
 
 const char* fieldClassName(FieldData::Type type) {
   switch (type) {
-    case FieldData::Type::vector: return "vectorField";
-    case FieldData::Type::label: return "labelField";
-    case FieldData::Type::scalar: break;
+    case FieldData::Type::vector:
+      return "vectorField";
+    case FieldData::Type::label:
+      return "labelField";
+    case FieldData::Type::scalar:
+      break;
   }
   return "scalarField";
 }
@@ -46,15 +52,18 @@ void checkWritable(const std::filesystem::path& file, const FieldData& field, co
     throw writeError(file, field, "precision " + std::to_string(options.precision) + " is not positive");
   const bool isLabel = field.type == FieldData::Type::label;
   if (isLabel && !field.values.empty())
-    throw writeError(file, field, "a labelField holds its data in labels, but values has " +
-                                      std::to_string(field.values.size()) + " entries");
+    throw writeError(file, field,
+                     "a labelField holds its data in labels, but values has " +
+                         std::to_string(field.values.size()) + " entries");
   if (!isLabel && !field.labels.empty())
-    throw writeError(file, field, std::string("a ") + fieldClassName(field.type) +
-                                      " holds its data in values, but labels has " +
-                                      std::to_string(field.labels.size()) + " entries");
+    throw writeError(file, field,
+                     std::string("a ") + fieldClassName(field.type) +
+                         " holds its data in values, but labels has " + std::to_string(field.labels.size()) +
+                         " entries");
   if (field.type == FieldData::Type::vector && field.values.size() % 3 != 0)
-    throw writeError(file, field, "a vectorField needs 3 values per particle, but values has " +
-                                      std::to_string(field.values.size()) + " entries");
+    throw writeError(file, field,
+                     "a vectorField needs 3 values per particle, but values has " +
+                         std::to_string(field.values.size()) + " entries");
   for (std::size_t i = 0; i < field.values.size(); ++i) {
     if (!std::isfinite(field.values[i])) {
       const std::size_t width = field.type == FieldData::Type::vector ? 3 : 1;
@@ -101,7 +110,8 @@ void appendAsciiValues(std::string& out, const FieldData& field, int precision) 
 
 void appendBinaryValues(std::string& out, const FieldData& field) {
   if (field.type == FieldData::Type::label) {
-    out.append(reinterpret_cast<const char*>(field.labels.data()), field.labels.size() * sizeof(std::int64_t));
+    out.append(reinterpret_cast<const char*>(field.labels.data()),
+               field.labels.size() * sizeof(std::int64_t));
   } else {
     out.append(reinterpret_cast<const char*>(field.values.data()), field.values.size() * sizeof(double));
   }
@@ -112,11 +122,13 @@ void appendBinaryValues(std::string& out, const FieldData& field) {
 void writeField(const std::filesystem::path& file, const FieldData& field, const WriteOptions& options) {
   checkWritable(file, field, options);
   const bool binary = options.format == WriteFormat::binary;
-  std::string text = formatFoamFileHeader({fieldClassName(field.type), field.name, options.location, options.format});
+  std::string text =
+      formatFoamFileHeader({fieldClassName(field.type), field.name, options.location, options.format});
   const std::size_t count = field.size();
   // Generous for ASCII: a 17-digit number with exponent and sign is 24 characters.
-  text.reserve(text.size() + 64 + (binary ? 8 * (field.values.size() + field.labels.size())
-                                          : 26 * (field.values.size() + field.labels.size()) + 4 * count));
+  text.reserve(text.size() + 64 +
+               (binary ? 8 * (field.values.size() + field.labels.size())
+                       : 26 * (field.values.size() + field.labels.size()) + 4 * count));
   text += std::to_string(count);
   text += binary ? "\n(" : "\n(\n";
   if (binary) {

@@ -65,7 +65,8 @@ class TextCursor {
   }
 
   void expect(char c, const std::string& context) {
-    if (!tryConsume(c)) throw error("expected '" + std::string(1, c) + "' " + context, "found " + describeNext());
+    if (!tryConsume(c))
+      throw error("expected '" + std::string(1, c) + "' " + context, "found " + describeNext());
   }
 
   // What stands at the cursor, for messages: "'abc'" or "the end of the file".
@@ -78,9 +79,12 @@ class TextCursor {
   }
 
   // "<file>: <what> at line <n>[: <detail>]"
-  Error error(const std::string& what, const std::string& detail = "") const { return errorAt(line_, what, detail); }
+  Error error(const std::string& what, const std::string& detail = "") const {
+    return errorAt(line_, what, detail);
+  }
   Error errorAt(int line, const std::string& what, const std::string& detail = "") const {
-    return Error(file_ + ": " + what + " at line " + std::to_string(line) + (detail.empty() ? "" : ": " + detail));
+    return Error(file_ + ": " + what + " at line " + std::to_string(line) +
+                 (detail.empty() ? "" : ": " + detail));
   }
   Error errorNoLine(const std::string& what) const { return Error(file_ + ": " + what); }
 
@@ -90,7 +94,8 @@ class TextCursor {
     T value{};
     const auto [ptr, ec] = std::from_chars(here(), end(), value);
     const bool delimited = ptr == end() || std::strchr(" \t\r\n\f\v(){}/", *ptr);
-    if (ec == std::errc::result_out_of_range) throw error(std::string(what) + " out of range", describeNext());
+    if (ec == std::errc::result_out_of_range)
+      throw error(std::string(what) + " out of range", describeNext());
     if (ec != std::errc() || !delimited) throw error(std::string("malformed ") + what, describeNext());
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(value)) throw error("non-finite value", describeNext());
@@ -172,9 +177,11 @@ FieldData::Type typeOfClass(const std::string& className) {
 std::size_t labelBytesOfArch(const Dictionary& header) {
   const std::string arch = header.getOrDefault<std::string>("arch", "LSB;label=64;scalar=64");
   const bool little = arch.find("LSB") != std::string::npos;
-  const bool scalar64 = arch.find("scalar=64") != std::string::npos || arch.find("scalar=") == std::string::npos;
+  const bool scalar64 =
+      arch.find("scalar=64") != std::string::npos || arch.find("scalar=") == std::string::npos;
   if (!little || !scalar64)
-    throw header.entryError("arch", "'" + arch + "': only little-endian (LSB) data with scalar=64 can be read");
+    throw header.entryError("arch",
+                            "'" + arch + "': only little-endian (LSB) data with scalar=64 can be read");
   if (arch.find("label=32") != std::string::npos) return 4;
   if (arch.find("label=64") != std::string::npos || arch.find("label=") == std::string::npos) return 8;
   throw header.entryError("arch", "'" + arch + "': label must be 32 or 64 bits");
@@ -233,7 +240,8 @@ void repeatUniformValue(FieldData& field, std::size_t count) {
   const std::vector<double> element = field.values;
   field.values.clear();
   field.values.reserve(count * element.size());
-  for (std::size_t i = 0; i < count; ++i) field.values.insert(field.values.end(), element.begin(), element.end());
+  for (std::size_t i = 0; i < count; ++i)
+    field.values.insert(field.values.end(), element.begin(), element.end());
 }
 
 void readAsciiList(TextCursor& cursor, std::size_t count, FieldData& field) {
@@ -258,7 +266,8 @@ void readAsciiList(TextCursor& cursor, std::size_t count, FieldData& field) {
   if (cursor.atEnd()) throw cursor.errorAt(openLine, "the list opened here is not closed with ')'");
   if (found != count) {
     throw cursor.errorNoLine("the list declares " + std::to_string(count) + " values, found " +
-                             std::to_string(found) + " (the list closes at line " + std::to_string(cursor.line()) + ")");
+                             std::to_string(found) + " (the list closes at line " +
+                             std::to_string(cursor.line()) + ")");
   }
   cursor.skipBytes(1);
 }
@@ -272,7 +281,8 @@ void copyBytes(const char* from, std::size_t count, std::vector<T>& to) {
 void readBinaryList(TextCursor& cursor, std::size_t count, const Header& header, FieldData& field) {
   cursor.expect('(', "opening the binary list of " + std::to_string(count) + " values");
   const bool isLabel = field.type == FieldData::Type::label;
-  const std::size_t elementBytes = isLabel ? header.labelBytes : sizeof(double) * valuesPerElement(field.type);
+  const std::size_t elementBytes =
+      isLabel ? header.labelBytes : sizeof(double) * valuesPerElement(field.type);
   const std::size_t available = cursor.remaining() / elementBytes;
   if (available < count || cursor.remaining() < count * elementBytes + 1) {
     throw cursor.errorNoLine("the binary list declares " + std::to_string(count) + " values, found " +
@@ -280,11 +290,12 @@ void readBinaryList(TextCursor& cursor, std::size_t count, const Header& header,
   }
   if (!isLabel) {
     copyBytes(cursor.here(), count * valuesPerElement(field.type), field.values);
-    const auto bad = std::find_if(field.values.begin(), field.values.end(), [](double v) { return !std::isfinite(v); });
+    const auto bad =
+        std::find_if(field.values.begin(), field.values.end(), [](double v) { return !std::isfinite(v); });
     if (bad != field.values.end()) {
       throw cursor.errorNoLine("non-finite value in the binary data (value " +
-                               std::to_string((bad - field.values.begin()) / static_cast<std::ptrdiff_t>(
-                                                                                 valuesPerElement(field.type))) +
+                               std::to_string((bad - field.values.begin()) /
+                                              static_cast<std::ptrdiff_t>(valuesPerElement(field.type))) +
                                " of the list)");
     }
   } else if (header.labelBytes == 8) {

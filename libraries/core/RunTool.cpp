@@ -37,7 +37,8 @@ std::string localTime(const char* format) {
 
 std::string absoluteCase(const std::filesystem::path& caseDir) {
   std::error_code ec;
-  const std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(caseDir), ec);
+  const std::filesystem::path resolved =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(caseDir), ec);
   return ec ? std::filesystem::absolute(caseDir).lexically_normal().string() : resolved.string();
 }
 
@@ -72,7 +73,8 @@ int runTool(int argc, const char* const* argv, const std::string& toolName, cons
     if (!commandLine.parse(argc, argv, std::cout)) return 0;
     printBanner(commandLine, std::cout);
     if (!std::filesystem::is_directory(commandLine.caseDir()))
-      throw Error("case folder '" + commandLine.caseDir().string() + "' does not exist (give it with -case DIR)");
+      throw Error("case folder '" + commandLine.caseDir().string() +
+                  "' does not exist (give it with -case DIR)");
     body(commandLine);
     std::cout << "\nEnd\n" << std::flush;
     return 0;

@@ -28,7 +28,8 @@ std::optional<double> timeValueOfName(const std::string& name) {
 }
 
 void requireFolder(const fs::path& folder, const std::string& what) {
-  if (!fs::is_directory(folder)) throw Error(what + " '" + folder.string() + "' does not exist or is not a folder");
+  if (!fs::is_directory(folder))
+    throw Error(what + " '" + folder.string() + "' does not exist or is not a folder");
 }
 
 void checkFieldNames(const fs::path& target, const std::vector<FieldData>& fields) {
@@ -36,7 +37,8 @@ void checkFieldNames(const fs::path& target, const std::vector<FieldData>& field
   for (const FieldData& field : fields) {
     if (field.name.empty() || field.name.find('/') != std::string::npos || field.name.front() == '.')
       throw Error(target.string() + ": '" + field.name + "' is not a valid field file name");
-    if (!seen.insert(field.name).second) throw Error(target.string() + ": field '" + field.name + "' given twice");
+    if (!seen.insert(field.name).second)
+      throw Error(target.string() + ": field '" + field.name + "' given twice");
   }
 }
 
@@ -90,8 +92,9 @@ std::string timeName(double value, int precision) {
   return buffer;
 }
 
-void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const std::vector<FieldData>& fields,
-                        const WriteOptions& options, const std::optional<UniformTime>& uniformTime) {
+void writeTimeDirectory(const fs::path& caseDir, const std::string& name,
+                        const std::vector<FieldData>& fields, const WriteOptions& options,
+                        const std::optional<UniformTime>& uniformTime) {
   requireFolder(caseDir, "case folder");
   const fs::path target = caseDir / name;
   if (!timeValueOfName(name)) throw Error(target.string() + ": '" + name + "' is not a time name");

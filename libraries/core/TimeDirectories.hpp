@@ -23,9 +23,9 @@ std::vector<TimeDirectory> listTimes(const std::filesystem::path& caseDir);
 // OpenFOAM's -time syntax: comma-separated values and ranges "a:b", ":b", "a:". Empty spec = all.
 // A value selects the time nearest to it within a relative 1e-9 (or an exact name match).
 struct TimeSelection {
-  std::string ranges;      // -time
-  bool latestTime = false; // -latestTime
-  bool noZero = false;     // -noZero: leave out time 0
+  std::string ranges;       // -time
+  bool latestTime = false;  // -latestTime
+  bool noZero = false;      // -noZero: leave out time 0
 };
 // Errors: malformed ranges (naming the bad part), nothing selected.
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, const TimeSelection& selection);

@@ -15,7 +15,7 @@ namespace {
 struct TimePart {
   std::string text;
   bool isRange = false;
-  double value = 0.0;                 // single value
+  double value = 0.0;        // single value
   double lower = -HUGE_VAL;  // range, both ends included
   double upper = HUGE_VAL;
 };
@@ -27,7 +27,9 @@ std::string_view trimmed(std::string_view s) {
 }
 
 // Times are written with a few digits and read back with rounding: compare within 1e-9 relative.
-bool sameTime(double a, double b) { return a == b || std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+bool sameTime(double a, double b) {
+  return a == b || std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
+}
 
 Error partError(const std::string& spec, std::string_view part, const std::string& what) {
   return Error("-time '" + spec + "': '" + std::string(part) + "' " + what +
@@ -56,13 +58,15 @@ std::vector<TimePart> parseSpec(const std::string& spec) {
     if (colon == std::string_view::npos) {
       part.value = parseTime(spec, text, text);
     } else {
-      if (text.find(':', colon + 1) != std::string_view::npos) throw partError(spec, text, "has more than one ':'");
+      if (text.find(':', colon + 1) != std::string_view::npos)
+        throw partError(spec, text, "has more than one ':'");
       part.isRange = true;
       const std::string_view lower = trimmed(text.substr(0, colon));
       const std::string_view upper = trimmed(text.substr(colon + 1));
       if (!lower.empty()) part.lower = parseTime(spec, text, lower);
       if (!upper.empty()) part.upper = parseTime(spec, text, upper);
-      if (part.lower > part.upper) throw partError(spec, text, "is an empty range (its start is after its end)");
+      if (part.lower > part.upper)
+        throw partError(spec, text, "is an empty range (its start is after its end)");
     }
     parts.push_back(part);
     if (comma == std::string_view::npos) break;
@@ -87,7 +91,8 @@ std::string describe(const TimeSelection& selection) {
 
 }  // namespace
 
-std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, const TimeSelection& selection) {
+std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all,
+                                       const TimeSelection& selection) {
   const std::vector<TimePart> parts = parseSpec(selection.ranges);
   std::vector<TimeDirectory> candidates;
   std::copy_if(all.begin(), all.end(), std::back_inserter(candidates),
@@ -98,8 +103,9 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all, co
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const bool isLatest = selection.latestTime && i + 1 == candidates.size();
     const bool byRanges = parts.empty() ? !selection.latestTime
-                                        : std::any_of(parts.begin(), parts.end(),
-                                                      [&](const TimePart& p) { return selects(p, candidates[i]); });
+                                        : std::any_of(parts.begin(), parts.end(), [&](const TimePart& p) {
+                                            return selects(p, candidates[i]);
+                                          });
     if (isLatest || byRanges) selected.push_back(candidates[i]);
   }
 

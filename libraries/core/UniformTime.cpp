@@ -11,7 +11,9 @@ namespace mps {
 
 namespace {
 
-std::filesystem::path uniformTimeFile(const std::filesystem::path& timeDir) { return timeDir / "uniform" / "time"; }
+std::filesystem::path uniformTimeFile(const std::filesystem::path& timeDir) {
+  return timeDir / "uniform" / "time";
+}
 
 // 17 significant digits reproduce a double exactly.
 std::string exact(double value) {
@@ -26,7 +28,8 @@ void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& t
   writeUniformTime(timeDir, time, timeDir.filename().string());
 }
 
-void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time, const std::string& name) {
+void writeUniformTime(const std::filesystem::path& timeDir, const UniformTime& time,
+                      const std::string& name) {
   const std::filesystem::path file = uniformTimeFile(timeDir);
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);

@@ -152,18 +152,21 @@ TEST_CASE("Asking for an option that has no value is an error naming it", "[Comm
 TEST_CASE("An unknown option is an error naming it and the tool", "[CommandLine][errors]") {
   CommandLine commandLine("tool", "");
   const std::string message = parseError(commandLine, {"-cse", "x"});
-  CHECK_THAT(message, Catch::StartsWith("tool: ") && Catch::Contains("-cse") && Catch::Contains("tool -help"));
+  CHECK_THAT(message,
+             Catch::StartsWith("tool: ") && Catch::Contains("-cse") && Catch::Contains("tool -help"));
 }
 
 TEST_CASE("A bad or missing option value is an error naming the option", "[CommandLine][errors]") {
   CommandLine commandLine("tool", "");
   commandLine.add()("nSteps", po::value<int>(), "number of steps");
-  CHECK_THAT(parseError(commandLine, {"-nSteps", "many"}), Catch::Contains("nSteps") && Catch::Contains("many"));
+  CHECK_THAT(parseError(commandLine, {"-nSteps", "many"}),
+             Catch::Contains("nSteps") && Catch::Contains("many"));
   CHECK_THAT(parseError(commandLine, {"-case"}), Catch::Contains("case"));
   CHECK_THAT(parseError(commandLine, {"stray"}), Catch::StartsWith("tool: "));
 }
 
-TEST_CASE("-help prints the usage, the description and the options, and parse returns false", "[CommandLine]") {
+TEST_CASE("-help prints the usage, the description and the options, and parse returns false",
+          "[CommandLine]") {
   CommandLine commandLine("blockParticles", "Fills 0/ with particles");
   commandLine.addTimeSelection();
   std::ostringstream out;
@@ -173,7 +176,8 @@ TEST_CASE("-help prints the usage, the description and the options, and parse re
   CHECK_THAT(help, Catch::Contains("Usage: blockParticles [OPTIONS]"));
   CHECK_THAT(help, Catch::Contains("Fills 0/ with particles"));
   CHECK_THAT(help, Catch::Contains("-case dir (=.)") && Catch::Contains("the case folder"));
-  CHECK_THAT(help, Catch::Contains("-time ranges") && Catch::Contains("-latestTime") && Catch::Contains("-noZero"));
+  CHECK_THAT(help,
+             Catch::Contains("-time ranges") && Catch::Contains("-latestTime") && Catch::Contains("-noZero"));
   CHECK_THAT(help, Catch::Contains("-help"));
 }
 
@@ -185,20 +189,23 @@ TEST_CASE("The banner names the build, the command line, date, time, host, PID a
   REQUIRE(commandLine.parse(arguments.argc(), arguments.argv(), out));
   printBanner(commandLine, out);
   const std::string banner = out.str();
-  CHECK_THAT(banner, Catch::StartsWith("/*-----") && Catch::Contains("\n  mpsFoam ") && Catch::Contains("(commit "));
+  CHECK_THAT(banner,
+             Catch::StartsWith("/*-----") && Catch::Contains("\n  mpsFoam ") && Catch::Contains("(commit "));
   CHECK_THAT(banner, Catch::Contains("\nBuild  : "));
   CHECK_THAT(banner, Catch::Contains("\nExec   : tool -case " + folder.path().string() + "\n"));
   CHECK(std::regex_search(banner, std::regex("\nDate   : [A-Z][a-z]{2} [0-9]{2} [0-9]{4}\n")));
   CHECK(std::regex_search(banner, std::regex("\nTime   : [0-9]{2}:[0-9]{2}:[0-9]{2}\n")));
   CHECK_THAT(banner, Catch::Contains("\nHost   : "));
   CHECK_THAT(banner, Catch::Contains("\nPID    : " + std::to_string(::getpid()) + "\n"));
-  CHECK_THAT(banner, Catch::Contains("\nCase   : " + std::filesystem::canonical(folder.path()).string() + "\n"));
+  CHECK_THAT(banner,
+             Catch::Contains("\nCase   : " + std::filesystem::canonical(folder.path()).string() + "\n"));
 }
 
 TEST_CASE("runTool prints the banner, runs the body, prints End and returns 0", "[CommandLine]") {
   ScratchFolder folder;
   std::filesystem::path seenCase;
-  const ToolRun run = runWith({"-case", folder.path().string()}, [&](const CommandLine& c) { seenCase = c.caseDir(); });
+  const ToolRun run =
+      runWith({"-case", folder.path().string()}, [&](const CommandLine& c) { seenCase = c.caseDir(); });
   CHECK(run.status == 0);
   CHECK(run.bodyRan);
   CHECK(seenCase == folder.path());
@@ -215,8 +222,8 @@ TEST_CASE("runTool returns 0 after -help without running the body", "[CommandLin
 
 TEST_CASE("runTool reports an Error from the body once on stderr and returns 1", "[CommandLine][errors]") {
   ScratchFolder folder;
-  const ToolRun run =
-      runWith({"-case", folder.path().string()}, [](const CommandLine&) { throw Error("system/controlDict:3: bad"); });
+  const ToolRun run = runWith({"-case", folder.path().string()},
+                              [](const CommandLine&) { throw Error("system/controlDict:3: bad"); });
   CHECK(run.status == 1);
   CHECK(run.err == "\n--> mpsFoam FATAL ERROR:\nsystem/controlDict:3: bad\n");
   CHECK_THAT(run.out, !Catch::Contains("End"));
@@ -240,7 +247,8 @@ TEST_CASE("runTool returns 1 for an unknown option without running the body", "[
   CHECK_THAT(run.err, Catch::Contains("FATAL ERROR") && Catch::Contains("-bogus"));
 }
 
-TEST_CASE("runTool returns 1 naming a missing case folder without running the body", "[CommandLine][errors]") {
+TEST_CASE("runTool returns 1 naming a missing case folder without running the body",
+          "[CommandLine][errors]") {
   ScratchFolder folder;
   const ToolRun run = runWith({"-case", (folder / "nocase").string()}, [](const CommandLine&) {});
   CHECK(run.status == 1);

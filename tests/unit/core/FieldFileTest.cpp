@@ -20,11 +20,21 @@ namespace {
 // Random doubles over the whole range of magnitudes, with the awkward ones always included.
 std::vector<double> awkwardValues(std::size_t count, std::uint64_t seed) {
   using limits = std::numeric_limits<double>;
-  std::vector<double> values = {0.0,           -0.0,          1.0,
-                                -1.0,          0.1,           1.0 / 3.0,
-                                limits::max(), limits::lowest(), limits::min(),
-                                -limits::min(), limits::denorm_min(), -limits::denorm_min(),
-                                1e-310,        0.30000000000000004, 123456789012345678.0};
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                1.0 / 3.0,
+                                limits::max(),
+                                limits::lowest(),
+                                limits::min(),
+                                -limits::min(),
+                                limits::denorm_min(),
+                                -limits::denorm_min(),
+                                1e-310,
+                                0.30000000000000004,
+                                123456789012345678.0};
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
@@ -71,8 +81,8 @@ WriteOptions exactOptions(WriteFormat format) {
 
 // 7 lines, so the count of the list is on line 8, '(' on line 9, the first value on line 10.
 std::string header(const std::string& className, const std::string& extra = "") {
-  return "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class " + className + ";\n    object f;" + extra +
-         "\n}\n";
+  return "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class " + className + ";\n    object f;" +
+         extra + "\n}\n";
 }
 
 std::string errorOf(const std::function<void()>& action) {
@@ -183,13 +193,15 @@ TEST_CASE("readFieldType reads the class from the header only", "[FieldFile]") {
   CHECK(readFieldType(folder / "broken") == FieldData::Type::scalar);
 }
 
-TEST_CASE("OpenFOAM-written files with comments, a one-line list and a uniform list are read", "[FieldFile]") {
+TEST_CASE("OpenFOAM-written files with comments, a one-line list and a uniform list are read",
+          "[FieldFile]") {
   ScratchFolder folder;
   const std::string banner =
       "/*--------------------------------*- C++ -*----------------------------------*\\\n"
       "  =========                 |\n"
       "\\*---------------------------------------------------------------------------*/\n";
-  writeText(folder / "U", banner + header("vectorField") + "// * * * //\n\n2((1 2 3) (4 5 6))\n\n// *** //\n");
+  writeText(folder / "U",
+            banner + header("vectorField") + "// * * * //\n\n2((1 2 3) (4 5 6))\n\n// *** //\n");
   CHECK(readField(folder / "U").values == std::vector<double>{1, 2, 3, 4, 5, 6});
   writeText(folder / "p", header("scalarField") + "3{2.5}\n");
   CHECK(readField(folder / "p").values == std::vector<double>{2.5, 2.5, 2.5});
@@ -202,8 +214,9 @@ TEST_CASE("OpenFOAM-written files with comments, a one-line list and a uniform l
 TEST_CASE("Binary files with OpenFOAM's default 32-bit labels are read and widened", "[FieldFile]") {
   ScratchFolder folder;
   const std::int32_t labels[] = {7, -3};
-  std::string text = "FoamFile { version 2.0; format binary; arch \"LSB;label=32;scalar=64\"; class labelField; "
-                     "object kind; }\n2\n(";
+  std::string text =
+      "FoamFile { version 2.0; format binary; arch \"LSB;label=32;scalar=64\"; class labelField; "
+      "object kind; }\n2\n(";
   text.append(reinterpret_cast<const char*>(labels), sizeof labels);
   text += ")\n";
   writeText(folder / "kind", text);
@@ -217,7 +230,8 @@ TEST_CASE("Reading a missing field file is an error naming the file", "[FieldFil
   CHECK_THAT(errorOf([&] { readFieldType(folder / "nothere"); }), Catch::Contains("no such file"));
 }
 
-TEST_CASE("A field file without a FoamFile header is an error naming the file and line", "[FieldFile][errors]") {
+TEST_CASE("A field file without a FoamFile header is an error naming the file and line",
+          "[FieldFile][errors]") {
   ScratchFolder folder;
   writeText(folder / "p", "// a comment\n3\n(\n1\n2\n3\n)\n");
   CHECK_THAT(errorOf([&] { readField(folder / "p"); }),
@@ -230,7 +244,8 @@ TEST_CASE("An unclosed FoamFile header is an error naming the line where it open
   CHECK_THAT(errorOf([&] { readField(folder / "p"); }), Catch::Contains("not closed at line 3"));
 }
 
-TEST_CASE("A field class other than scalarField, vectorField or labelField is an error", "[FieldFile][errors]") {
+TEST_CASE("A field class other than scalarField, vectorField or labelField is an error",
+          "[FieldFile][errors]") {
   ScratchFolder folder;
   writeText(folder / "p", header("volScalarField") + "1\n(\n1\n)\n");
   const std::string message = errorOf([&] { readField(folder / "p"); });
@@ -245,14 +260,15 @@ TEST_CASE("A header without a class is an error naming the entry", "[FieldFile][
              Catch::Contains((folder / "p").string()) && Catch::Contains("class"));
 }
 
-TEST_CASE("A list with fewer or more values than declared is an error giving both counts", "[FieldFile][errors]") {
+TEST_CASE("A list with fewer or more values than declared is an error giving both counts",
+          "[FieldFile][errors]") {
   ScratchFolder folder;
   std::string fewer = header("scalarField") + "10\n(\n";
   for (int i = 0; i < 9; ++i) fewer += "1\n";
   writeText(folder / "p", fewer + ")\n");
-  CHECK_THAT(errorOf([&] { readField(folder / "p"); }),
-             Catch::Contains((folder / "p").string()) && Catch::Contains("declares 10 values, found 9") &&
-                 Catch::Contains("line 19"));
+  CHECK_THAT(errorOf([&] { readField(folder / "p"); }), Catch::Contains((folder / "p").string()) &&
+                                                            Catch::Contains("declares 10 values, found 9") &&
+                                                            Catch::Contains("line 19"));
   writeText(folder / "U", header("vectorField") + "1\n(\n(1 2 3)\n(4 5 6)\n)\n");
   CHECK_THAT(errorOf([&] { readField(folder / "U"); }), Catch::Contains("declares 1 values, found 2"));
 }
@@ -267,7 +283,8 @@ TEST_CASE("A malformed number is an error naming its line", "[FieldFile][errors]
   writeText(folder / "U", header("vectorField") + "1\n(\n(1 2)\n)\n");
   CHECK_THAT(errorOf([&] { readField(folder / "U"); }), Catch::Contains("malformed number at line 10: ')'"));
   writeText(folder / "n", header("scalarField") + "many\n(\n)\n");
-  CHECK_THAT(errorOf([&] { readField(folder / "n"); }), Catch::Contains("malformed count of values at line 8"));
+  CHECK_THAT(errorOf([&] { readField(folder / "n"); }),
+             Catch::Contains("malformed count of values at line 8"));
   writeText(folder / "big", header("scalarField") + "1\n(\n1e999\n)\n");
   CHECK_THAT(errorOf([&] { readField(folder / "big"); }), Catch::Contains("out of range at line 10"));
 }
@@ -305,7 +322,8 @@ TEST_CASE("A binary list whose data does not end with ')' is an error", "[FieldF
   std::string text = readText(folder / "p");
   text.replace(text.find("\n2\n("), 4, "\n1\n(");  // the count no longer matches the data
   writeText(folder / "p", text);
-  CHECK_THAT(errorOf([&] { readField(folder / "p"); }), Catch::Contains("expected ')' after the 1 binary values"));
+  CHECK_THAT(errorOf([&] { readField(folder / "p"); }),
+             Catch::Contains("expected ')' after the 1 binary values"));
 }
 
 TEST_CASE("A NaN in binary data is an error naming the value", "[FieldFile][errors]") {
@@ -319,19 +337,27 @@ TEST_CASE("A NaN in binary data is an error naming the value", "[FieldFile][erro
              Catch::Contains((folder / "p").string() + ": non-finite value in the binary data (value 1"));
 }
 
-TEST_CASE("Binary data written big-endian or with 32-bit scalars is refused, naming arch", "[FieldFile][errors]") {
+TEST_CASE("Binary data written big-endian or with 32-bit scalars is refused, naming arch",
+          "[FieldFile][errors]") {
   ScratchFolder folder;
-  const std::string arch = GENERATE("MSB;label=64;scalar=64", "LSB;label=64;scalar=32", "LSB;label=16;scalar=64");
+  const std::string arch =
+      GENERATE("MSB;label=64;scalar=64", "LSB;label=64;scalar=32", "LSB;label=16;scalar=64");
   writeText(folder / "p", "FoamFile { format binary; arch \"" + arch + "\"; class scalarField; }\n0\n()\n");
   CHECK_THAT(errorOf([&] { readField(folder / "p"); }),
              Catch::Contains((folder / "p").string()) && Catch::Contains("arch") && Catch::Contains(arch));
 }
 
-TEST_CASE("Writing an inconsistent or non-finite field is an error naming the file and field", "[FieldFile][errors]") {
+TEST_CASE("Writing an inconsistent or non-finite field is an error naming the file and field",
+          "[FieldFile][errors]") {
   ScratchFolder folder;
-  CHECK_THAT(errorOf([&] { writeField(folder / "U", vectorField({1, 2}), {}); }),
-             Catch::Contains((folder / "U").string()) && Catch::Contains("'U'") && Catch::Contains("3 values"));
-  CHECK_THAT(errorOf([&] { writeField(folder / "p", scalarField({1, std::nan("")}), {}); }),
+  CHECK_THAT(
+      errorOf([&] {
+        writeField(folder / "U", vectorField({1, 2}), {});
+      }),
+      Catch::Contains((folder / "U").string()) && Catch::Contains("'U'") && Catch::Contains("3 values"));
+  CHECK_THAT(errorOf([&] {
+               writeField(folder / "p", scalarField({1, std::nan("")}), {});
+             }),
              Catch::Contains("non-finite value at particle 1"));
   FieldData label = labelField({1});
   label.values = {1.0};

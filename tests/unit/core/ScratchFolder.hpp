@@ -11,7 +11,8 @@ class ScratchFolder {
  public:
   ScratchFolder() {
     std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() / ("mpsFoamTest-" + std::to_string(seed()) + std::to_string(seed()));
+    path_ = std::filesystem::temp_directory_path() /
+            ("mpsFoamTest-" + std::to_string(seed()) + std::to_string(seed()));
     std::filesystem::create_directories(path_);
   }
   ~ScratchFolder() {

@@ -50,8 +50,8 @@ using Names = std::vector<std::string>;
 
 TEST_CASE("listTimes finds the numeric folders sorted by value and ignores the rest", "[TimeDirectories]") {
   ScratchFolder folder;
-  for (const char* name : {"0", "0.1", "1e-05", "2", "10", "0.05", "constant", "system", "0.orig", ".0.2.tmp.12",
-                           ".5", "inf", "nan", "1.5x"})
+  for (const char* name : {"0", "0.1", "1e-05", "2", "10", "0.05", "constant", "system", "0.orig",
+                           ".0.2.tmp.12", ".5", "inf", "nan", "1.5x"})
     std::filesystem::create_directories(folder / name);
   writeText(folder / "3", "a file, not a folder");
   const std::vector<TimeDirectory> times = listTimes(folder.path());
@@ -102,8 +102,11 @@ TEST_CASE("A malformed -time part is an error naming the spec and the part", "[T
   CHECK_THAT(errorOf([&] { select(all, "0.5:0.1"); }), Catch::Contains("'0.5:0.1' is an empty range"));
 }
 
-TEST_CASE("A selection of no time is an error naming the spec and the available times", "[TimeDirectories][errors]") {
-  CHECK_THAT(errorOf([&] { select({"0", "0.1", "0.2"}, "0.7:0.9"); }),
+TEST_CASE("A selection of no time is an error naming the spec and the available times",
+          "[TimeDirectories][errors]") {
+  CHECK_THAT(errorOf([&] {
+               select({"0", "0.1", "0.2"}, "0.7:0.9");
+             }),
              Catch::Contains("-time '0.7:0.9' selects no time (available times: 0 0.1 0.2)"));
   CHECK_THAT(errorOf([&] { select({"0"}, "", true, true); }),
              Catch::Contains("-latestTime -noZero selects no time (available times: 0)"));
@@ -139,10 +142,12 @@ TEST_CASE("uniform/time reads back exactly and names the time", "[TimeDirectorie
   CHECK_THAT(text, Catch::Contains("location    \"0.3/uniform\";"));
 }
 
-TEST_CASE("A missing or incomplete uniform/time is an error naming the file and entry", "[TimeDirectories][errors]") {
+TEST_CASE("A missing or incomplete uniform/time is an error naming the file and entry",
+          "[TimeDirectories][errors]") {
   ScratchFolder folder;
   CHECK_THAT(errorOf([&] { readUniformTime(folder / "0.1"); }), Catch::Contains("time"));
-  writeText(folder / "0.1" / "uniform" / "time", "FoamFile { class dictionary; object time; }\nvalue 0.1;\nindex 2;\n");
+  writeText(folder / "0.1" / "uniform" / "time",
+            "FoamFile { class dictionary; object time; }\nvalue 0.1;\nindex 2;\n");
   CHECK_THAT(errorOf([&] { readUniformTime(folder / "0.1"); }),
              Catch::Contains((folder / "0.1" / "uniform" / "time").string()) && Catch::Contains("deltaT"));
 }
@@ -166,7 +171,8 @@ TEST_CASE("writeTimeDirectory writes every field and uniform/time and leaves no 
 
 TEST_CASE("writeTimeDirectory replaces an existing time folder completely", "[TimeDirectories]") {
   ScratchFolder folder;
-  writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {1}), scalarField("old", {5})}, {}, std::nullopt);
+  writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {1}), scalarField("old", {5})}, {},
+                     std::nullopt);
   writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {2})}, {}, std::nullopt);
   CHECK(listFields(folder / "0.1") == Names{"p"});
   CHECK(readField(folder / "0.1" / "p").values == std::vector<double>{2});
@@ -176,14 +182,16 @@ TEST_CASE("writeTimeDirectory replaces an existing time folder completely", "[Ti
   CHECK(entries == 1);
 }
 
-TEST_CASE("A failure while writing a time folder throws and leaves the existing one intact", "[TimeDirectories]") {
+TEST_CASE("A failure while writing a time folder throws and leaves the existing one intact",
+          "[TimeDirectories]") {
   ScratchFolder folder;
   writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {1})}, {}, std::nullopt);
   FieldData broken;
   broken.name = "U";
   broken.type = FieldData::Type::vector;
   broken.values = {1, 2};  // not a multiple of 3
-  CHECK_THROWS_AS(writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {9}), broken}, {}, std::nullopt), Error);
+  CHECK_THROWS_AS(writeTimeDirectory(folder.path(), "0.1", {scalarField("p", {9}), broken}, {}, std::nullopt),
+                  Error);
   CHECK(listFields(folder / "0.1") == Names{"p"});
   CHECK(readField(folder / "0.1" / "p").values == std::vector<double>{1});
   std::size_t entries = 0;
@@ -195,10 +203,12 @@ TEST_CASE("writeTimeDirectory refuses bad time and field names", "[TimeDirectori
   ScratchFolder folder;
   CHECK_THAT(errorOf([&] { writeTimeDirectory(folder.path(), "latest", {}, {}, std::nullopt); }),
              Catch::Contains("'latest' is not a time name"));
-  CHECK_THAT(errorOf([&] { writeTimeDirectory(folder.path(), "0", {scalarField("a/b", {1})}, {}, std::nullopt); }),
-             Catch::Contains("'a/b' is not a valid field file name"));
+  CHECK_THAT(
+      errorOf([&] { writeTimeDirectory(folder.path(), "0", {scalarField("a/b", {1})}, {}, std::nullopt); }),
+      Catch::Contains("'a/b' is not a valid field file name"));
   CHECK_THAT(errorOf([&] {
-               writeTimeDirectory(folder.path(), "0", {scalarField("p", {1}), scalarField("p", {2})}, {}, std::nullopt);
+               writeTimeDirectory(folder.path(), "0", {scalarField("p", {1}), scalarField("p", {2})}, {},
+                                  std::nullopt);
              }),
              Catch::Contains("field 'p' given twice"));
   CHECK_THAT(errorOf([&] { writeTimeDirectory(folder / "nocase", "0", {}, {}, std::nullopt); }),
@@ -206,7 +216,8 @@ TEST_CASE("writeTimeDirectory refuses bad time and field names", "[TimeDirectori
   CHECK(listTimes(folder.path()).empty());
 }
 
-TEST_CASE("listFields lists the field files of a time folder, not uniform/ or hidden files", "[TimeDirectories]") {
+TEST_CASE("listFields lists the field files of a time folder, not uniform/ or hidden files",
+          "[TimeDirectories]") {
   ScratchFolder folder;
   writeText(folder / "0" / "U", "x");
   writeText(folder / "0" / "kind", "x");
