@@ -1,9 +1,9 @@
 #include "core/Dictionary.hpp"
 
+#include <algorithm>
+
 #include "core/DictionaryParser.hpp"
 #include "core/DictionaryTree.hpp"
-
-#include <algorithm>
 
 namespace mps {
 
@@ -50,8 +50,9 @@ std::vector<std::string> Dictionary::keys() const {
 }
 
 std::size_t Dictionary::size() const {
-  return static_cast<std::size_t>(std::count_if(impl_->entries.begin(), impl_->entries.end(),
-                                                [](const DictionaryEntry& entry) { return !entry.isHeader; }));
+  return static_cast<std::size_t>(
+      std::count_if(impl_->entries.begin(), impl_->entries.end(),
+                    [](const DictionaryEntry& entry) { return !entry.isHeader; }));
 }
 
 const Dictionary& Dictionary::subDict(const std::string& key) const {

@@ -23,8 +23,6 @@
 //   system/mpsSolution:3:12: entry 'p.solver': 'PCX' is not one of: PCG BiCGStab
 // Unknown keywords in a dictionary that the code reads are reported by warnUnknown() (a typo must
 // not pass silently).
-#include "core/Error.hpp"
-
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -33,6 +31,8 @@
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "core/Error.hpp"
 
 namespace mps {
 

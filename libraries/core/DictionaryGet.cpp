@@ -1,8 +1,5 @@
 // Typed look-up: converts an entry's tokens to the type asked for, with messages that say what was
 // expected and what was found, at the position of the offending token.
-#include "core/Dictionary.hpp"
-#include "core/DictionaryTree.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -11,6 +8,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+
+#include "core/Dictionary.hpp"
+#include "core/DictionaryTree.hpp"
 
 namespace mps {
 
@@ -28,13 +28,20 @@ struct IsArray<std::array<E, N>> : std::true_type {};
 
 template <class T>
 std::string typeName() {
-  if constexpr (std::is_same_v<T, int>) return "int";
-  else if constexpr (std::is_same_v<T, long>) return "long";
-  else if constexpr (std::is_same_v<T, long long>) return "long long";
-  else if constexpr (std::is_same_v<T, unsigned>) return "unsigned";
-  else if constexpr (std::is_same_v<T, std::size_t>) return "std::size_t";
-  else if constexpr (std::is_same_v<T, float>) return "float";
-  else return "double";
+  if constexpr (std::is_same_v<T, int>)
+    return "int";
+  else if constexpr (std::is_same_v<T, long>)
+    return "long";
+  else if constexpr (std::is_same_v<T, long long>)
+    return "long long";
+  else if constexpr (std::is_same_v<T, unsigned>)
+    return "unsigned";
+  else if constexpr (std::is_same_v<T, std::size_t>)
+    return "std::size_t";
+  else if constexpr (std::is_same_v<T, float>)
+    return "float";
+  else
+    return "double";
 }
 
 // What the message says was expected.
@@ -68,10 +75,14 @@ std::string expected() {
 
 std::string describe(const Token& token) {
   switch (token.kind) {
-    case Token::Kind::word: return "'" + token.text + "'";
-    case Token::Kind::string: return "the string \"" + token.text + "\"";
-    case Token::Kind::list: return "a list of " + std::to_string(token.items.size()) + " items";
-    case Token::Kind::dictionary: return "a dictionary";
+    case Token::Kind::word:
+      return "'" + token.text + "'";
+    case Token::Kind::string:
+      return "the string \"" + token.text + "\"";
+    case Token::Kind::list:
+      return "a list of " + std::to_string(token.items.size()) + " items";
+    case Token::Kind::dictionary:
+      return "a dictionary";
   }
   return {};
 }
@@ -79,7 +90,9 @@ std::string describe(const Token& token) {
 // The entry being converted, for messages.
 struct Site {
   std::string entry;  // "p.solver"
-  Error fail(const Token& at, const std::string& what) const { return entryErrorAt(at.position, entry, what); }
+  Error fail(const Token& at, const std::string& what) const {
+    return entryErrorAt(at.position, entry, what);
+  }
   Error unexpected(const Token& at, const std::string& wanted) const {
     return fail(at, "expected " + wanted + ", found " + describe(at));
   }
@@ -94,7 +107,8 @@ bool looksNumeric(const std::string& text) {
 
 template <class T>
 T readReal(const Token& token, const Site& site) {
-  if (token.kind != Token::Kind::word || !looksNumeric(token.text)) throw site.unexpected(token, expected<T>());
+  if (token.kind != Token::Kind::word || !looksNumeric(token.text))
+    throw site.unexpected(token, expected<T>());
   const std::string& text = token.text;
   const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
   const char* end = text.data() + text.size();
@@ -110,7 +124,8 @@ T readReal(const Token& token, const Site& site) {
 
 template <class T>
 T readInteger(const Token& token, const Site& site) {
-  if (token.kind != Token::Kind::word || !looksNumeric(token.text)) throw site.unexpected(token, expected<T>());
+  if (token.kind != Token::Kind::word || !looksNumeric(token.text))
+    throw site.unexpected(token, expected<T>());
   const std::string& text = token.text;
   const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
   const char* end = text.data() + text.size();
@@ -119,7 +134,8 @@ T readInteger(const Token& token, const Site& site) {
   const auto [stop, status] = std::from_chars(begin, end, value);
   const bool negativeForUnsigned = std::is_unsigned_v<T> && negative;
   if (status == std::errc::result_out_of_range || negativeForUnsigned) {
-    if (std::all_of(begin + (negative ? 1 : 0), end, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    if (std::all_of(begin + (negative ? 1 : 0), end,
+                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
       throw site.fail(token, "'" + text + "' is out of range for " + typeName<T>() + " (" +
                                  std::to_string(std::numeric_limits<T>::min()) + " to " +
                                  std::to_string(std::numeric_limits<T>::max()) + ")");
@@ -176,7 +192,8 @@ T convert(const Token& token, const Site& site) {
       throw site.unexpected(token, expected<T>());
     }
     T values{};
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = convert<typename T::value_type>(token.items[i], site);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = convert<typename T::value_type>(token.items[i], site);
     return values;
   }
 }
@@ -187,11 +204,14 @@ const Token& singleValue(const DictionaryAccess::Impl& dictionary, const std::st
   const DictionaryEntry* entry = dictionary.find(key);
   if (!entry) throw missingEntryError(dictionary, key);
   const std::string scoped = dictionary.scoped(key);
-  if (entry->dictionary) throw entryErrorAt(entry->position, scoped, "expected " + wanted + ", found a dictionary");
-  if (entry->value.empty()) throw entryErrorAt(entry->position, scoped, "expected " + wanted + ", found no value");
+  if (entry->dictionary)
+    throw entryErrorAt(entry->position, scoped, "expected " + wanted + ", found a dictionary");
+  if (entry->value.empty())
+    throw entryErrorAt(entry->position, scoped, "expected " + wanted + ", found no value");
   if (entry->value.size() > 1) {
     const Token& extra = entry->value[1];
-    throw entryErrorAt(extra.position, scoped, "expected " + wanted + " then ';', found more: " + describe(extra));
+    throw entryErrorAt(extra.position, scoped,
+                       "expected " + wanted + " then ';', found more: " + describe(extra));
   }
   return entry->value.front();
 }
@@ -225,13 +245,13 @@ T Dictionary::getOrDefault(const std::string& key, const T& fallback) const {
 }
 
 std::string Dictionary::getWord(const std::string& key, const std::vector<std::string>& allowed) const {
-  const Token& token = singleValue(*impl_, key, "one of the words allowed");
+  std::string choices;
+  for (const std::string& choice : allowed) choices += " " + choice;
+  const Token& token = singleValue(*impl_, key, "one of:" + choices);
   const Site site{impl_->scoped(key)};
   std::string word = readText(token, site);
   if (std::find(allowed.begin(), allowed.end(), word) == allowed.end()) {
-    std::string list;
-    for (const std::string& choice : allowed) list += " " + choice;
-    throw site.fail(token, "'" + word + "' is not one of:" + list);
+    throw site.fail(token, "'" + word + "' is not one of:" + choices);
   }
   return word;
 }
@@ -255,7 +275,7 @@ using Numbers = std::vector<double>;
 using Integers = std::vector<int>;
 using Words = std::vector<std::string>;
 
-#define MPS_DICTIONARY_GET(T)                                 \
+#define MPS_DICTIONARY_GET(T)                              \
   template T Dictionary::get<T>(const std::string&) const; \
   template T Dictionary::getOrDefault<T>(const std::string&, const T&) const;
 

@@ -1,14 +1,14 @@
 #include "core/DictionaryParser.hpp"
 
-#include "core/DictionaryTokenizer.hpp"
-#include "core/DictionaryTree.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <fstream>
 #include <optional>
 #include <sstream>
+
+#include "core/DictionaryTokenizer.hpp"
+#include "core/DictionaryTree.hpp"
 
 namespace mps {
 
@@ -19,7 +19,7 @@ using Impl = DictionaryAccess::Impl;
 
 // What a parse shares with the parses of the files it includes.
 struct ParseState {
-  std::vector<Impl*> scopes;            // the dictionaries being filled, outermost first
+  std::vector<Impl*> scopes;           // the dictionaries being filled, outermost first
   std::vector<fs::path> includeChain;  // the files being read, to refuse an #include cycle
 };
 
@@ -50,13 +50,19 @@ bool isCount(const std::string& word) {
 }
 
 std::string describe(const Lexeme& lexeme) {
-  const std::string at = " at line " + std::to_string(lexeme.line) + ", column " + std::to_string(lexeme.column);
+  const std::string at =
+      " at line " + std::to_string(lexeme.line) + ", column " + std::to_string(lexeme.column);
   switch (lexeme.kind) {
-    case Lexeme::Kind::end: return "the end of the file";
-    case Lexeme::Kind::string: return "\"" + lexeme.text + "\"" + at;
-    case Lexeme::Kind::variable: return "'$" + lexeme.text + "'" + at;
-    case Lexeme::Kind::directive: return "'#" + lexeme.text + "'" + at;
-    default: return "'" + lexeme.text + "'" + at;
+    case Lexeme::Kind::end:
+      return "the end of the file";
+    case Lexeme::Kind::string:
+      return "\"" + lexeme.text + "\"" + at;
+    case Lexeme::Kind::variable:
+      return "'$" + lexeme.text + "'" + at;
+    case Lexeme::Kind::directive:
+      return "'#" + lexeme.text + "'" + at;
+    default:
+      return "'" + lexeme.text + "'" + at;
   }
 }
 
@@ -101,7 +107,8 @@ bool Parser::startsCountedList(const Lexeme& word) {
   if (!isCount(word.text)) return false;
   const Lexeme& after = lexer_.peek();
   if (!after.is('(') && !after.is('{')) return false;
-  const bool adjacent = after.line == word.line && after.column == word.column + static_cast<int>(word.text.size());
+  const bool adjacent =
+      after.line == word.line && after.column == word.column + static_cast<int>(word.text.size());
   return adjacent || after.line > word.line;
 }
 
@@ -124,18 +131,24 @@ void Parser::parseEntries(Impl& dictionary, const Lexeme* opening) {
                                       ": '{' is not closed by '}' before the end of the file");
         }
         return;
-      case Lexeme::Kind::directive: directive(lexeme, dictionary); break;
-      case Lexeme::Kind::variable: mergeVariable(lexeme, dictionary); break;
+      case Lexeme::Kind::directive:
+        directive(lexeme, dictionary);
+        break;
+      case Lexeme::Kind::variable:
+        mergeVariable(lexeme, dictionary);
+        break;
       case Lexeme::Kind::word:
-      case Lexeme::Kind::string: parseEntry(lexeme, dictionary, opening == nullptr); break;
+      case Lexeme::Kind::string:
+        parseEntry(lexeme, dictionary, opening == nullptr);
+        break;
       case Lexeme::Kind::punctuation:
         if (lexeme.is('}')) {
           if (opening) return;
           throw errorAt(lexeme, "unbalanced '}': no '{' to close");
         }
         if (lexeme.is(';')) break;  // a stray ';' (as after a '}') is harmless
-        throw errorAt(lexeme, "expected a keyword in dictionary " + dictionary.name + ", found " +
-                                  describe(lexeme));
+        throw errorAt(lexeme,
+                      "expected a keyword in dictionary " + dictionary.name + ", found " + describe(lexeme));
     }
   }
 }
@@ -161,8 +174,8 @@ void Parser::parseEntry(const Lexeme& keyword, Impl& dictionary, bool atFileTop)
   insertEntry(dictionary, std::move(entry));
 }
 
-Dictionary Parser::parseSubDictionary(const Lexeme& opening, const std::string& name, const std::string& scope,
-                                      const std::string& keyword) {
+Dictionary Parser::parseSubDictionary(const Lexeme& opening, const std::string& name,
+                                      const std::string& scope, const std::string& keyword) {
   Dictionary sub;
   Impl& inner = DictionaryAccess::impl(sub);
   nameDictionary(inner, name, scope, keyword, lexer_.where(opening));
@@ -182,8 +195,9 @@ std::vector<Token> Parser::parseValue(const Lexeme& keyword, const ValueSite& si
                                  describe(lexeme) + ")");
     }
     if (lexeme.is('{')) {
-      throw errorAt(lexeme, "entry '" + site.entry +
-                                "': unexpected '{' inside a value (a sub-dictionary is written 'keyword { ... }')");
+      throw errorAt(lexeme,
+                    "entry '" + site.entry +
+                        "': unexpected '{' inside a value (a sub-dictionary is written 'keyword { ... }')");
     }
     parseItem(lexeme, value, site);
   }
@@ -198,8 +212,12 @@ void Parser::parseItem(const Lexeme& lexeme, std::vector<Token>& out, const Valu
         out.push_back(tokenOf(lexeme, Token::Kind::word));
       }
       return;
-    case Lexeme::Kind::string: out.push_back(tokenOf(lexeme, Token::Kind::string)); return;
-    case Lexeme::Kind::variable: expandVariable(lexeme, out, site); return;
+    case Lexeme::Kind::string:
+      out.push_back(tokenOf(lexeme, Token::Kind::string));
+      return;
+    case Lexeme::Kind::variable:
+      expandVariable(lexeme, out, site);
+      return;
     case Lexeme::Kind::punctuation:
       if (lexeme.is('(')) {
         out.push_back(parseList(lexeme, site));
@@ -210,7 +228,8 @@ void Parser::parseItem(const Lexeme& lexeme, std::vector<Token>& out, const Valu
         return;
       }
       break;
-    default: break;
+    default:
+      break;
   }
   throw errorAt(lexeme, "entry '" + site.entry + "': unexpected " + describe(lexeme));
 }
@@ -222,13 +241,15 @@ Token Parser::parseList(const Lexeme& opening, const ValueSite& site) {
     const Lexeme lexeme = lexer_.next();
     if (lexeme.is(')')) return list;
     if (lexeme.kind == Lexeme::Kind::end || lexeme.is(';') || lexeme.is('}')) {
-      throw errorAt(opening, "entry '" + site.entry + "': unterminated list: '(' is not closed by ')' (found " +
-                                 describe(lexeme) + ")");
+      throw errorAt(opening, "entry '" + site.entry +
+                                 "': unterminated list: '(' is not closed by ')' (found " + describe(lexeme) +
+                                 ")");
     }
     const std::string index = std::to_string(list.items.size());
     if (lexeme.is('{')) {
       Token dictionary = tokenOf(lexeme, Token::Kind::dictionary);
-      dictionary.dictionary = parseSubDictionary(lexeme, site.name + "/" + index, site.entry + "." + index, "");
+      dictionary.dictionary =
+          parseSubDictionary(lexeme, site.name + "/" + index, site.entry + "." + index, "");
       list.items.push_back(std::move(dictionary));
     } else if (lexeme.kind == Lexeme::Kind::word && !startsCountedList(lexeme) && lexer_.peek().is('{')) {
       lexer_.next();
@@ -254,8 +275,9 @@ Token Parser::parseCountedList(const Lexeme& count, const ValueSite& site) {
   if (opening.is('(')) {
     Token list = parseList(opening, site);
     if (list.items.size() != size) {
-      throw errorAt(count, "entry '" + site.entry + "': the list count " + count.text + " does not match the " +
-                               std::to_string(list.items.size()) + " items in the list");
+      throw errorAt(count, "entry '" + site.entry + "': the list count " + count.text +
+                               " does not match the " + std::to_string(list.items.size()) +
+                               " items in the list");
     }
     list.position = lexer_.where(count);
     return list;
@@ -306,8 +328,9 @@ void Parser::expandVariable(const Lexeme& variable, std::vector<Token>& out, con
 void Parser::mergeVariable(const Lexeme& variable, Impl& dictionary) {
   const DictionaryEntry& found = lookUp(variable, "");
   if (!found.dictionary) {
-    throw errorAt(variable, "'$" + variable.text + "' in place of a keyword must name a dictionary to copy, but '" +
-                                found.key + "' is not a dictionary");
+    throw errorAt(variable, "'$" + variable.text +
+                                "' in place of a keyword must name a dictionary to copy, but '" + found.key +
+                                "' is not a dictionary");
   }
   Dictionary copy = *found.dictionary;  // `found` may live in `dictionary`, which grows below
   for (DictionaryEntry& entry : DictionaryAccess::impl(copy).entries) {
@@ -385,7 +408,8 @@ void Parser::directive(const Lexeme& directive, Impl& dictionary) {
     include(directive, dictionary, directive.text == "includeIfPresent");
     return;
   }
-  throw errorAt(directive, "unknown directive '#" + directive.text + "' (supported: #include #includeIfPresent)");
+  throw errorAt(directive,
+                "unknown directive '#" + directive.text + "' (supported: #include #includeIfPresent)");
 }
 
 void Parser::include(const Lexeme& directive, Impl& dictionary, bool optional) {
@@ -405,7 +429,8 @@ void Parser::include(const Lexeme& directive, Impl& dictionary, bool optional) {
   const fs::path identity = identityOf(file);
   const auto& chain = state_.includeChain;
   if (std::find(chain.begin(), chain.end(), identity) != chain.end()) {
-    throw errorAt(name, "#include cycle: '" + file.string() + "' is already being read (it includes itself, " +
+    throw errorAt(name, "#include cycle: '" + file.string() +
+                            "' is already being read (it includes itself, " +
                             "directly or through other files)");
   }
   state_.includeChain.push_back(identity);

@@ -1,10 +1,10 @@
 #pragma once
 // Builds a Dictionary from OpenFOAM-format text: entries, sub-dictionaries, lists (counted and
 // uniform ones too), dimension brackets (skipped), #include and $variables.
-#include "core/Dictionary.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "core/Dictionary.hpp"
 
 namespace mps {
 

@@ -144,12 +144,23 @@ void DictionaryTokenizer::readString(Lexeme& lexeme) {
       advance();
       const char escaped = text_[pos_];
       switch (escaped) {
-        case '"': lexeme.text += '"'; break;
-        case '\\': lexeme.text += '\\'; break;
-        case 'n': lexeme.text += '\n'; break;
-        case 't': lexeme.text += '\t'; break;
-        case '\n': break;  // a backslash at the end of a line continues the string on the next
-        default: lexeme.text += '\\'; lexeme.text += escaped;
+        case '"':
+          lexeme.text += '"';
+          break;
+        case '\\':
+          lexeme.text += '\\';
+          break;
+        case 'n':
+          lexeme.text += '\n';
+          break;
+        case 't':
+          lexeme.text += '\t';
+          break;
+        case '\n':
+          break;  // a backslash at the end of a line continues the string on the next
+        default:
+          lexeme.text += '\\';
+          lexeme.text += escaped;
       }
       advance();
       continue;

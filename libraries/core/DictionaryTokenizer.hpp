@@ -3,11 +3,11 @@
 // punctuation ; { } ( ) [ ], skipping white space and // and /* */ comments, and remembering the
 // line and column where each one began. Comments and strings that are not closed are errors
 // pointing at where they began.
-#include "core/Error.hpp"
-
 #include <cstddef>
 #include <optional>
 #include <string>
+
+#include "core/Error.hpp"
 
 namespace mps {
 
@@ -40,9 +40,7 @@ class DictionaryTokenizer {
   void readDirective(Lexeme& lexeme);
 
   bool atEnd() const { return pos_ >= text_.size(); }
-  char ahead(std::size_t offset) const {
-    return pos_ + offset < text_.size() ? text_[pos_ + offset] : '\0';
-  }
+  char ahead(std::size_t offset) const { return pos_ + offset < text_.size() ? text_[pos_ + offset] : '\0'; }
   void advance();
   int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
   Error errorAt(const Lexeme& start, const std::string& what) const;

@@ -1,12 +1,12 @@
 #pragma once
 // The parsed form of a Dictionary, shared by the parser and the look-up code. Not for use outside
 // the Dictionary implementation: the rest of the project goes through Dictionary.hpp.
-#include "core/Dictionary.hpp"
-
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "core/Dictionary.hpp"
 
 namespace mps {
 
@@ -34,7 +34,7 @@ struct Dictionary::Impl {
   std::string scope;    // the keywords from the top joined by '.': "p" ("" at the top)
   std::string keyword;  // "p" ("" at the top and for an unnamed dictionary in a list)
   SourcePosition position;
-  std::vector<DictionaryEntry> entries;                // in the order written
+  std::vector<DictionaryEntry> entries;                  // in the order written
   std::unordered_map<std::string, std::size_t> indexOf;  // key -> place in entries
 
   const DictionaryEntry* find(const std::string& key) const;

@@ -1,14 +1,13 @@
 // Typed look-up: every supported type, defaults, allowed words, positions, warnings for unknown
 // keys, and the message of every look-up error (file:line:column, the scoped entry, expected/found).
-#include "core/Dictionary.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/Dictionary.hpp"
 
 using mps::Dictionary;
 using Words = std::vector<std::string>;
@@ -53,8 +52,10 @@ TEST_CASE("Only the six bool words are bools", "[Dictionary]") {
   CHECK_FALSE(d.get<bool>("d"));
   CHECK_FALSE(d.get<bool>("e"));
   CHECK_FALSE(d.get<bool>("f"));
-  CHECK(errorOf([&] { d.get<bool>("g"); }) == "bools:1:46: entry 'g': 'True' is not one of: true false yes no on off");
-  CHECK(errorOf([&] { d.get<bool>("h"); }) == "bools:1:54: entry 'h': '1' is not one of: true false yes no on off");
+  CHECK(errorOf([&] { d.get<bool>("g"); }) ==
+        "bools:1:46: entry 'g': 'True' is not one of: true false yes no on off");
+  CHECK(errorOf([&] { d.get<bool>("h"); }) ==
+        "bools:1:54: entry 'h': '1' is not one of: true false yes no on off");
 }
 
 TEST_CASE("Strings are read from words and quoted strings", "[Dictionary]") {
@@ -66,7 +67,8 @@ TEST_CASE("Strings are read from words and quoted strings", "[Dictionary]") {
 }
 
 TEST_CASE("Lists are read as vectors and arrays of their declared sizes", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("v (1 2.5 -3); i (1 -2 3); w (a \"b c\"); p (1 2); q (1 2 3);", "lists");
+  const Dictionary d =
+      Dictionary::parse("v (1 2.5 -3); i (1 -2 3); w (a \"b c\"); p (1 2); q (1 2 3);", "lists");
   CHECK(d.get<std::vector<double>>("v") == std::vector<double>{1, 2.5, -3});
   CHECK(d.get<std::vector<int>>("i") == std::vector<int>{1, -2, 3});
   CHECK(d.get<Words>("w") == Words{"a", "b c"});
@@ -74,8 +76,10 @@ TEST_CASE("Lists are read as vectors and arrays of their declared sizes", "[Dict
   CHECK(d.get<std::array<double, 3>>("q") == std::array<double, 3>{1, 2, 3});
   CHECK(errorOf([&] { d.get<std::array<double, 3>>("p"); }) ==
         "lists:1:42: entry 'p': expected a list of 3 numbers, found a list of 2 items");
-  CHECK(errorOf([&] { d.get<std::vector<int>>("v"); }) == "lists:1:6: entry 'v': expected an integer, found '2.5'");
-  CHECK(errorOf([&] { d.get<std::vector<double>>("w"); }) == "lists:1:30: entry 'w': expected a number, found 'a'");
+  CHECK(errorOf([&] { d.get<std::vector<int>>("v"); }) ==
+        "lists:1:6: entry 'v': expected an integer, found '2.5'");
+  CHECK(errorOf([&] { d.get<std::vector<double>>("w"); }) ==
+        "lists:1:30: entry 'w': expected a number, found 'a'");
   CHECK(errorOf([&] { d.get<std::vector<double>>("missing"); }) ==
         "lists:1:1: missing entry 'missing' in dictionary lists");
 }
@@ -84,7 +88,8 @@ TEST_CASE("A value that is not one list is not a vector", "[Dictionary]") {
   const Dictionary d = Dictionary::parse("a 1 2 3;\nb 5;", "lists");
   CHECK(errorOf([&] { d.get<std::vector<double>>("a"); }) ==
         "lists:1:5: entry 'a': expected a list of numbers then ';', found more: '2'");
-  CHECK(errorOf([&] { d.get<std::vector<double>>("b"); }) == "lists:2:3: entry 'b': expected a list of numbers, found '5'");
+  CHECK(errorOf([&] { d.get<std::vector<double>>("b"); }) ==
+        "lists:2:3: entry 'b': expected a list of numbers, found '5'");
 }
 
 TEST_CASE("getOrDefault gives the fallback only for a missing entry", "[Dictionary]") {
@@ -94,19 +99,25 @@ TEST_CASE("getOrDefault gives the fallback only for a missing entry", "[Dictiona
   CHECK(d.getOrDefault<std::string>("b", "none") == "none");
   CHECK(d.getOrDefault<bool>("b", true));
   CHECK(d.getOrDefault<std::array<double, 2>>("b", {1, 2}) == std::array<double, 2>{1, 2});
-  CHECK(errorOf([&] { d.getOrDefault<double>("bad", 1.0); }) == "defaults:1:10: entry 'bad': expected a number, found 'x'");
+  CHECK(errorOf([&] { d.getOrDefault<double>("bad", 1.0); }) ==
+        "defaults:1:10: entry 'bad': expected a number, found 'x'");
 }
 
 TEST_CASE("getWord accepts only the allowed words and names them all", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("p\n{\n    solver PCX;\n    preconditioner DIC;\n}\n", "system/mpsSolution");
+  const Dictionary d =
+      Dictionary::parse("p\n{\n    solver PCX;\n    preconditioner DIC;\n}\n", "system/mpsSolution");
   const Dictionary& p = d.subDict("p");
   CHECK(p.getWord("preconditioner", {"none", "DIC"}) == "DIC");
-  CHECK(errorOf([&] { p.getWord("solver", {"PCG", "BiCGStab"}); }) ==
-        "system/mpsSolution:3:12: entry 'p.solver': 'PCX' is not one of: PCG BiCGStab");
+  CHECK(errorOf([&] {
+          p.getWord("solver", {"PCG", "BiCGStab"});
+        }) == "system/mpsSolution:3:12: entry 'p.solver': 'PCX' is not one of: PCG BiCGStab");
   CHECK(p.getWordOrDefault("missing", {"a", "b"}, "b") == "b");
   CHECK(p.getWordOrDefault("preconditioner", {"none", "DIC"}, "none") == "DIC");
   CHECK(errorOf([&] { p.getWordOrDefault("solver", {"PCG"}, "PCG"); }) ==
         "system/mpsSolution:3:12: entry 'p.solver': 'PCX' is not one of: PCG");
+  CHECK(errorOf([&] {
+          d.getWord("p", {"PCG", "BiCGStab"});
+        }) == "system/mpsSolution:1:1: entry 'p': expected one of: PCG BiCGStab, found a dictionary");
   CHECK(errorOf([&] { p.getWord("tolerance", {"PCG"}); }) ==
         "system/mpsSolution:1:1: missing entry 'tolerance' in dictionary system/mpsSolution/p");
 }
@@ -117,18 +128,20 @@ TEST_CASE("Numbers with trailing junk or that are not finite are refused", "[Dic
   CHECK(errorOf([&] { d.get<double>("b"); }) == "n:2:3: entry 'b': expected a number, found 'inf'");
   CHECK(errorOf([&] { d.get<double>("c"); }) == "n:3:3: entry 'c': expected a number, found 'nan'");
   CHECK(errorOf([&] { d.get<double>("d"); }) == "n:4:3: entry 'd': expected a number, found '1e'");
-  CHECK(errorOf([&] { d.get<double>("e"); }) == "n:5:3: entry 'e': expected a number, found the string \"1\"");
+  CHECK(errorOf([&] { d.get<double>("e"); }) ==
+        "n:5:3: entry 'e': expected a number, found the string \"1\"");
   CHECK(errorOf([&] { d.get<double>("f"); }) == "n:6:3: entry 'f': expected a number, found '-'");
   CHECK(errorOf([&] { d.get<double>("g"); }) == "n:7:3: entry 'g': expected a number, found '1..2'");
   CHECK(errorOf([&] { d.get<int>("a"); }) == "n:1:3: entry 'a': expected an integer, found '1.0x'");
 }
 
 TEST_CASE("Numbers out of their type's range are refused with the range", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("a 3000000000;\nb -1;\nc 1e999;\nd 1e39;\ne 99999999999999999999;\nf 1e3;",
-                                         "r");
+  const Dictionary d =
+      Dictionary::parse("a 3000000000;\nb -1;\nc 1e999;\nd 1e39;\ne 99999999999999999999;\nf 1e3;", "r");
   CHECK(errorOf([&] { d.get<int>("a"); }) ==
         "r:1:3: entry 'a': '3000000000' is out of range for int (-2147483648 to 2147483647)");
-  CHECK(errorOf([&] { d.get<unsigned>("b"); }) == "r:2:3: entry 'b': '-1' is out of range for unsigned (0 to 4294967295)");
+  CHECK(errorOf([&] { d.get<unsigned>("b"); }) ==
+        "r:2:3: entry 'b': '-1' is out of range for unsigned (0 to 4294967295)");
   CHECK(errorOf([&] { d.get<std::size_t>("b"); }) ==
         "r:2:3: entry 'b': '-1' is out of range for std::size_t (0 to 18446744073709551615)");
   CHECK(errorOf([&] { d.get<double>("c"); }) == "r:3:3: entry 'c': '1e999' is out of range for double");
@@ -151,12 +164,14 @@ TEST_CASE("A single value followed by more tokens, or by none, is an error", "[D
 
 TEST_CASE("A dictionary is not a value and a value is not a dictionary", "[Dictionary]") {
   const Dictionary d = Dictionary::parse("p { solver PCG; }\nq 1;", "system/mpsSolution");
-  CHECK(errorOf([&] { d.get<double>("p"); }) == "system/mpsSolution:1:1: entry 'p': expected a number, found a dictionary");
+  CHECK(errorOf([&] { d.get<double>("p"); }) ==
+        "system/mpsSolution:1:1: entry 'p': expected a number, found a dictionary");
   CHECK(errorOf([&] { d.subDict("q"); }) ==
         "system/mpsSolution:2:3: entry 'q': expected a dictionary 'keyword { ... }', found a value");
   CHECK(errorOf([&] { d.subDictOrEmpty("q"); }) ==
         "system/mpsSolution:2:3: entry 'q': expected a dictionary 'keyword { ... }', found a value");
-  CHECK(errorOf([&] { d.subDict("r"); }) == "system/mpsSolution:1:1: missing entry 'r' in dictionary system/mpsSolution");
+  CHECK(errorOf([&] { d.subDict("r"); }) ==
+        "system/mpsSolution:1:1: missing entry 'r' in dictionary system/mpsSolution");
 }
 
 TEST_CASE("A missing entry names the entry and the dictionary at the dictionary's position", "[Dictionary]") {
@@ -172,7 +187,8 @@ TEST_CASE("position gives where an entry's keyword was written", "[Dictionary]")
   CHECK(at.line == 4);
   CHECK(at.column == 5);
   CHECK(d.position("p").str() == "system/mpsSolution:2:1");
-  CHECK(errorOf([&] { d.position("b"); }) == "system/mpsSolution:1:1: missing entry 'b' in dictionary system/mpsSolution");
+  CHECK(errorOf([&] { d.position("b"); }) ==
+        "system/mpsSolution:1:1: missing entry 'b' in dictionary system/mpsSolution");
 }
 
 TEST_CASE("entryError starts with the entry's position and names it with its scope", "[Dictionary]") {
@@ -186,20 +202,23 @@ TEST_CASE("entryError starts with the entry's position and names it with its sco
 
 TEST_CASE("warnUnknown reports each unknown key with its position and the known ones", "[Dictionary]") {
   const Dictionary d = Dictionary::parse(
-      "FoamFile { object mpsSchemes; }\ngradient CMPS;\nlaplacian HL;\n\n\n\ngradiant CMPS;\nsorce HS;", "system/mpsSchemes");
+      "FoamFile { object mpsSchemes; }\ngradient CMPS;\nlaplacian HL;\n\n\n\ngradiant CMPS;\nsorce HS;",
+      "system/mpsSchemes");
   std::ostringstream out;
   CHECK(d.warnUnknown({"gradient", "laplacian", "source"}, out) == 2);
   CHECK(out.str() ==
-        "Warning: system/mpsSchemes:7:1: unknown entry 'gradiant' in system/mpsSchemes (known: gradient laplacian source)\n"
-        "Warning: system/mpsSchemes:8:1: unknown entry 'sorce' in system/mpsSchemes (known: gradient laplacian source)\n");
+        "Warning: system/mpsSchemes:7:1: unknown entry 'gradiant' in system/mpsSchemes (known: gradient "
+        "laplacian source)\n"
+        "Warning: system/mpsSchemes:8:1: unknown entry 'sorce' in system/mpsSchemes (known: gradient "
+        "laplacian source)\n");
   std::ostringstream none;
   CHECK(d.warnUnknown({"gradient", "laplacian", "gradiant", "sorce"}, none) == 0);
   CHECK(none.str().empty());
 }
 
 TEST_CASE("dictList and numberLists refuse items of the wrong kind", "[Dictionary]") {
-  const Dictionary d =
-      Dictionary::parse("regions (a { x 1; } 5);\npoints ((0 0) 1);\nflat (1 2);\nsub { }", "system/blockParticlesDict");
+  const Dictionary d = Dictionary::parse("regions (a { x 1; } 5);\npoints ((0 0) 1);\nflat (1 2);\nsub { }",
+                                         "system/blockParticlesDict");
   CHECK(errorOf([&] { d.dictList("regions"); }) ==
         "system/blockParticlesDict:1:21: entry 'regions': expected a dictionary in the list, found '5'");
   CHECK(errorOf([&] { d.numberLists("points"); }) ==
@@ -215,7 +234,8 @@ TEST_CASE("dictList and numberLists refuse items of the wrong kind", "[Dictionar
 TEST_CASE("Errors inside a dictionary in a list name the list entry and the index", "[Dictionary]") {
   const Dictionary d = Dictionary::parse("regions ( { n x; } column { n y; } );", "blocks");
   const std::vector<Dictionary> regions = d.dictList("regions");
-  CHECK(errorOf([&] { regions[0].get<int>("n"); }) == "blocks:1:15: entry 'regions.0.n': expected an integer, found 'x'");
+  CHECK(errorOf([&] { regions[0].get<int>("n"); }) ==
+        "blocks:1:15: entry 'regions.0.n': expected an integer, found 'x'");
   CHECK(errorOf([&] { regions[1].get<int>("n"); }) ==
         "blocks:1:31: entry 'regions.column.n': expected an integer, found 'y'");
 }

@@ -1,14 +1,13 @@
 // Reading dictionary files: Dictionary::read, #include (relative to the including file, into the
 // dictionary where it stands), #includeIfPresent, include cycles, and the messages naming files.
-#include "core/Dictionary.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "core/Dictionary.hpp"
 
 using mps::Dictionary;
 namespace fs = std::filesystem;
@@ -20,7 +19,8 @@ class TemporaryFolder {
  public:
   TemporaryFolder() {
     std::random_device random;
-    path_ = fs::temp_directory_path() / ("mpsDictionaryTest-" + std::to_string(random()) + std::to_string(random()));
+    path_ = fs::temp_directory_path() /
+            ("mpsDictionaryTest-" + std::to_string(random()) + std::to_string(random()));
     fs::create_directories(path_);
   }
   ~TemporaryFolder() {
@@ -55,7 +55,8 @@ std::string readError(const fs::path& file) {
 
 TEST_CASE("A dictionary file is read and named by its path", "[Dictionary]") {
   TemporaryFolder folder;
-  const fs::path file = folder.write("system/mpsSolution", "FoamFile { object mpsSolution; }\np { solver PCG; }\n");
+  const fs::path file =
+      folder.write("system/mpsSolution", "FoamFile { object mpsSolution; }\np { solver PCG; }\n");
   const Dictionary d = Dictionary::read(file);
   CHECK(d.name() == file.string());
   CHECK(d.subDict("p").name() == file.string() + "/p");
@@ -73,7 +74,8 @@ TEST_CASE("A missing dictionary file is an error naming the file", "[Dictionary]
 
 TEST_CASE("#include reads a file relative to the including one, in place", "[Dictionary]") {
   TemporaryFolder folder;
-  folder.write("system/include/defaults", "FoamFile { object defaults; }\nsolver PCG;\ntolerance 1e-6;\nl0 0.01;\n");
+  folder.write("system/include/defaults",
+               "FoamFile { object defaults; }\nsolver PCG;\ntolerance 1e-6;\nl0 0.01;\n");
   const fs::path file = folder.write("system/mpsSolution",
                                      "FoamFile { object mpsSolution; }\n"
                                      "first 1;\n"
@@ -109,7 +111,8 @@ TEST_CASE("An included file may include others, relative to itself", "[Dictionar
 TEST_CASE("An absolute #include path is used as it is", "[Dictionary]") {
   TemporaryFolder folder;
   const fs::path shared = folder.write("shared/values", "rho 1000;\n");
-  const fs::path file = folder.write("case/constant/transportProperties", "#include \"" + shared.string() + "\"\n");
+  const fs::path file =
+      folder.write("case/constant/transportProperties", "#include \"" + shared.string() + "\"\n");
   CHECK(Dictionary::read(file).get<double>("rho") == 1000);
 }
 
@@ -123,8 +126,8 @@ TEST_CASE("A missing included file is an error naming the including file and lin
 TEST_CASE("#includeIfPresent skips a missing file and reads a present one", "[Dictionary]") {
   TemporaryFolder folder;
   folder.write("system/extra", "extra 2;\n");
-  const fs::path file = folder.write("system/controlDict",
-                                     "#includeIfPresent \"missing\"\n#includeIfPresent \"extra\"\nendTime 1;\n");
+  const fs::path file = folder.write(
+      "system/controlDict", "#includeIfPresent \"missing\"\n#includeIfPresent \"extra\"\nendTime 1;\n");
   const Dictionary d = Dictionary::read(file);
   CHECK(d.keys() == std::vector<std::string>{"extra", "endTime"});
 }
@@ -137,8 +140,9 @@ TEST_CASE("An include cycle is an error naming the file read twice", "[Dictionar
   CHECK(readError(a) == b.string() + ":2:10: #include cycle: '" + a.string() +
                             "' is already being read (it includes itself, directly or through other files)");
   const fs::path self = folder.write("self", "y 1;\n#include \"self\"\n");
-  CHECK(readError(self) == self.string() + ":2:10: #include cycle: '" + self.string() +
-                               "' is already being read (it includes itself, directly or through other files)");
+  CHECK(readError(self) ==
+        self.string() + ":2:10: #include cycle: '" + self.string() +
+            "' is already being read (it includes itself, directly or through other files)");
 }
 
 TEST_CASE("A file may be included twice when it does not include itself", "[Dictionary]") {
@@ -154,9 +158,10 @@ TEST_CASE("An error inside an included file names that file", "[Dictionary]") {
   TemporaryFolder folder;
   const fs::path included = folder.write("system/bad", "a 1;\nb (1 2;\n");
   const fs::path file = folder.write("system/main", "#include \"bad\"\n");
-  CHECK(readError(file) == included.string() +
-                               ":2:3: entry 'b': unterminated list: '(' is not closed by ')' (found ';' at line 2, "
-                               "column 7)");
+  CHECK(readError(file) ==
+        included.string() +
+            ":2:3: entry 'b': unterminated list: '(' is not closed by ')' (found ';' at line 2, "
+            "column 7)");
 }
 
 TEST_CASE("A look-up error on an included entry names the included file", "[Dictionary]") {

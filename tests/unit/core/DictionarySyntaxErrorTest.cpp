@@ -1,10 +1,9 @@
 // Every syntax error the parser reports, with its message: the position where the faulty construct
 // began (file:line:column), the entry when there is one, and what was expected and found.
-#include "core/Dictionary.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <string>
+
+#include "core/Dictionary.hpp"
 
 using mps::Dictionary;
 
@@ -34,21 +33,26 @@ TEST_CASE("An unterminated string is reported where it began", "[Dictionary]") {
 
 TEST_CASE("An unterminated list is reported where it began", "[Dictionary]") {
   CHECK(parseError("p\n{\n  a (1 2\n}") ==
-        "system/mpsSolution:3:5: entry 'p.a': unterminated list: '(' is not closed by ')' (found '}' at line 4, "
+        "system/mpsSolution:3:5: entry 'p.a': unterminated list: '(' is not closed by ')' (found '}' at line "
+        "4, "
         "column 1)");
-  CHECK(parseError("a (1 (2 3);") ==
-        "system/mpsSolution:1:3: entry 'a': unterminated list: '(' is not closed by ')' (found ';' at line 1, "
-        "column 11)");
+  CHECK(
+      parseError("a (1 (2 3);") ==
+      "system/mpsSolution:1:3: entry 'a': unterminated list: '(' is not closed by ')' (found ';' at line 1, "
+      "column 11)");
   CHECK(parseError("a (1 2") ==
-        "system/mpsSolution:1:3: entry 'a': unterminated list: '(' is not closed by ')' (found the end of the file)");
+        "system/mpsSolution:1:3: entry 'a': unterminated list: '(' is not closed by ')' (found the end of "
+        "the file)");
 }
 
 TEST_CASE("An unterminated dictionary is reported at its keyword", "[Dictionary]") {
-  CHECK(parseError("p\n{\n  solver PCG;\n  inner { a 1; }\n") ==
-        "system/mpsSolution:1:1: unterminated dictionary system/mpsSolution/p: '{' is not closed by '}' before "
-        "the end of the file");
+  CHECK(
+      parseError("p\n{\n  solver PCG;\n  inner { a 1; }\n") ==
+      "system/mpsSolution:1:1: unterminated dictionary system/mpsSolution/p: '{' is not closed by '}' before "
+      "the end of the file");
   CHECK(parseError("regions ( { a 1; ") ==
-        "system/mpsSolution:1:11: unterminated dictionary system/mpsSolution/regions/0: '{' is not closed by '}' "
+        "system/mpsSolution:1:11: unterminated dictionary system/mpsSolution/regions/0: '{' is not closed by "
+        "'}' "
         "before the end of the file");
 }
 
@@ -60,7 +64,8 @@ TEST_CASE("A missing semicolon is reported at the entry it ends", "[Dictionary]"
   CHECK(parseError("a 1;\nb 2") ==
         "system/mpsSolution:2:1: entry 'b': missing ';' at the end of its value (found the end of the file)");
   CHECK(parseError("p\n{\n    tolerance 1e-8\n}\n") ==
-        "system/mpsSolution:3:5: entry 'p.tolerance': missing ';' at the end of its value (found '}' at line 4, "
+        "system/mpsSolution:3:5: entry 'p.tolerance': missing ';' at the end of its value (found '}' at line "
+        "4, "
         "column 1)");
 }
 
@@ -77,7 +82,8 @@ TEST_CASE("A closing parenthesis or bracket without its opening one is an error"
 
 TEST_CASE("Something other than a keyword where a keyword belongs is an error", "[Dictionary]") {
   CHECK(parseError("(1 2);") ==
-        "system/mpsSolution:1:1: expected a keyword in dictionary system/mpsSolution, found '(' at line 1, column 1");
+        "system/mpsSolution:1:1: expected a keyword in dictionary system/mpsSolution, found '(' at line 1, "
+        "column 1");
 }
 
 TEST_CASE("A counted list whose count does not match is an error at the count", "[Dictionary]") {
@@ -89,30 +95,36 @@ TEST_CASE("A counted list whose count does not match is an error at the count", 
 
 TEST_CASE("A uniform list must hold one value then a closing brace", "[Dictionary]") {
   CHECK(parseError("a 3{1 2};") ==
-        "system/mpsSolution:1:3: entry 'a': a uniform list '3{value}' must hold one value then '}' (found '2' at "
+        "system/mpsSolution:1:3: entry 'a': a uniform list '3{value}' must hold one value then '}' (found "
+        "'2' at "
         "line 1, column 7)");
   CHECK(parseError("a 3{};") ==
-        "system/mpsSolution:1:3: entry 'a': a uniform list '3{value}' must hold one value then '}' (found '}' at "
+        "system/mpsSolution:1:3: entry 'a': a uniform list '3{value}' must hold one value then '}' (found "
+        "'}' at "
         "line 1, column 5)");
 }
 
 TEST_CASE("Unterminated dimension brackets are an error where they began", "[Dictionary]") {
   CHECK(parseError("nu [0 2 -1 0 0 1e-6;") ==
-        "system/mpsSolution:1:4: entry 'nu': unterminated dimensions: '[' is not closed by ']' (found ';' at line "
+        "system/mpsSolution:1:4: entry 'nu': unterminated dimensions: '[' is not closed by ']' (found ';' at "
+        "line "
         "1, column 20)");
 }
 
 TEST_CASE("A word with an unclosed parenthesis is an error", "[Dictionary]") {
   CHECK(parseError("div(phi, U) Gauss linear;") ==
-        "system/mpsSolution:1:1: 'div(phi,' has an unclosed '(' (a keyword or word holding spaces must be quoted)");
+        "system/mpsSolution:1:1: 'div(phi,' has an unclosed '(' (a keyword or word holding spaces must be "
+        "quoted)");
 }
 
 TEST_CASE("An unknown directive is an error naming the supported ones", "[Dictionary]") {
   CHECK(parseError("#inputMode overwrite") ==
         "system/mpsSolution:1:1: unknown directive '#inputMode' (supported: #include #includeIfPresent)");
-  CHECK(parseError("a 1;\n# b") == "system/mpsSolution:2:1: '#' must be followed by a directive such as #include");
+  CHECK(parseError("a 1;\n# b") ==
+        "system/mpsSolution:2:1: '#' must be followed by a directive such as #include");
   CHECK(parseError("#include ;") ==
-        "system/mpsSolution:1:1: #include must be followed by a file name in quotes, found ';' at line 1, column 10");
+        "system/mpsSolution:1:1: #include must be followed by a file name in quotes, found ';' at line 1, "
+        "column 10");
   CHECK(parseError("a #include \"x\";") ==
         "system/mpsSolution:1:3: entry 'a': unexpected '#include' at line 1, column 3");
 }
@@ -121,18 +133,21 @@ TEST_CASE("An undefined variable is an error naming the entry and where it was l
   CHECK(parseError("p { tolerance $tol; }") ==
         "system/mpsSolution:1:15: entry 'p.tolerance': '$tol' is not defined (no earlier entry 'tol' in "
         "system/mpsSolution/p or the dictionaries around it)");
-  CHECK(parseError("a $b;\nb 1;") ==
-        "system/mpsSolution:1:3: entry 'a': '$b' is not defined (no earlier entry 'b' in system/mpsSolution or "
-        "the dictionaries around it)");
+  CHECK(
+      parseError("a $b;\nb 1;") ==
+      "system/mpsSolution:1:3: entry 'a': '$b' is not defined (no earlier entry 'b' in system/mpsSolution or "
+      "the dictionaries around it)");
   CHECK(parseError("x 1; p { a $.x; }") ==
-        "system/mpsSolution:1:12: entry 'p.a': '$.x' is not defined (no earlier entry 'x' in system/mpsSolution/p)");
+        "system/mpsSolution:1:12: entry 'p.a': '$.x' is not defined (no earlier entry 'x' in "
+        "system/mpsSolution/p)");
   CHECK(parseError("s { x 1; } a $s.y;") ==
         "system/mpsSolution:1:14: entry 'a': '$s.y' is not defined (no entry 'y' in system/mpsSolution/s)");
 }
 
 TEST_CASE("A scoped variable through a value, above the top or malformed is an error", "[Dictionary]") {
   CHECK(parseError("s 1; a $s.y;") == "system/mpsSolution:1:8: entry 'a': '$s.y': 's' is not a dictionary");
-  CHECK(parseError("a $../x;") == "system/mpsSolution:1:3: entry 'a': '$../x' goes above the top-level dictionary");
+  CHECK(parseError("a $../x;") ==
+        "system/mpsSolution:1:3: entry 'a': '$../x' goes above the top-level dictionary");
   CHECK(parseError("a $x..y;") == "system/mpsSolution:1:3: entry 'a': '$x..y' is not a valid variable name");
   CHECK(parseError("a $;") == "system/mpsSolution:1:3: '$' must be followed by the name of an earlier entry");
   CHECK(parseError("a ${x;") == "system/mpsSolution:1:3: '${x' is not closed by '}'");
@@ -150,6 +165,7 @@ TEST_CASE("An error in a value read through a variable points at the variable", 
     d.subDict("p").get<double>("tolerance");
     FAIL("no error");
   } catch (const mps::Error& error) {
-    CHECK(std::string(error.what()) == "system/mpsSolution:4:15: entry 'p.tolerance': expected a number, found 'abc'");
+    CHECK(std::string(error.what()) ==
+          "system/mpsSolution:4:15: entry 'p.tolerance': expected a number, found 'abc'");
   }
 }

@@ -1,13 +1,12 @@
 // The syntax a Dictionary understands: entries, header, sub-dictionaries, values of several tokens,
 // comments, strings, lists (counted, uniform, of dictionaries), duplicates and $variables.
-#include "core/Dictionary.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/Dictionary.hpp"
 
 using mps::Dictionary;
 using Words = std::vector<std::string>;
@@ -47,7 +46,8 @@ TEST_CASE("The FoamFile header is kept as a sub-dictionary but not listed or cou
 }
 
 TEST_CASE("Sub-dictionaries nest and are named by the file and their keywords", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("p\n{\n  solver PCG;\n  inner { tolerance 1e-8; }\n}\n", "system/mpsSolution");
+  const Dictionary d =
+      Dictionary::parse("p\n{\n  solver PCG;\n  inner { tolerance 1e-8; }\n}\n", "system/mpsSolution");
   REQUIRE(d.isDict("p"));
   const Dictionary& p = d.subDict("p");
   CHECK(p.name() == "system/mpsSolution/p");
@@ -77,7 +77,8 @@ TEST_CASE("A present sub-dictionary is returned whole by subDictOrEmpty", "[Dict
 
 TEST_CASE("A value may hold several tokens and a word may hold parentheses", "[Dictionary]") {
   const Dictionary d = Dictionary::parse(
-      "div(phi,U) Gauss linear;\nlaplacian((nu*rho),U) Gauss linear corrected;\ninterpolate(U) linear;", "schemes");
+      "div(phi,U) Gauss linear;\nlaplacian((nu*rho),U) Gauss linear corrected;\ninterpolate(U) linear;",
+      "schemes");
   CHECK(d.keys() == Words{"div(phi,U)", "laplacian((nu*rho),U)", "interpolate(U)"});
   CHECK(d.get<Words>("div(phi,U)") == Words{"Gauss", "linear"});
   CHECK(d.get<Words>("laplacian((nu*rho),U)") == Words{"Gauss", "linear", "corrected"});
@@ -85,9 +86,10 @@ TEST_CASE("A value may hold several tokens and a word may hold parentheses", "[D
 }
 
 TEST_CASE("Dimension brackets before a value are skipped", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("g [0 1 -2 0 0 0 0] (0 -9.81 0);\nnu [0 2 -1 0 0 0 0] 1e-6;\n"
-                                         "rho [kg m^-3] 1000;",
-                                         "constant/g");
+  const Dictionary d = Dictionary::parse(
+      "g [0 1 -2 0 0 0 0] (0 -9.81 0);\nnu [0 2 -1 0 0 0 0] 1e-6;\n"
+      "rho [kg m^-3] 1000;",
+      "constant/g");
   CHECK(d.get<std::array<double, 3>>("g") == std::array<double, 3>{0, -9.81, 0});
   CHECK(d.get<double>("nu") == 1e-6);
   CHECK(d.get<double>("rho") == 1000);
@@ -125,8 +127,8 @@ TEST_CASE("Quoted strings keep spaces and punctuation and resolve escapes", "[Di
 }
 
 TEST_CASE("Lists nest and hold numbers, words and strings", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("points ((0 0) (1 2) (3.5 -4));\nnames (a \"b\" c);\nempty ();\n",
-                                         "lists");
+  const Dictionary d =
+      Dictionary::parse("points ((0 0) (1 2) (3.5 -4));\nnames (a \"b\" c);\nempty ();\n", "lists");
   CHECK(d.numberLists("points") == std::vector<Numbers>{{0, 0}, {1, 2}, {3.5, -4}});
   CHECK(d.get<Words>("names") == Words{"a", "b", "c"});
   CHECK(d.get<Numbers>("empty").empty());
@@ -134,8 +136,8 @@ TEST_CASE("Lists nest and hold numbers, words and strings", "[Dictionary]") {
 }
 
 TEST_CASE("A counted list holds as many items as its count says", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("a 3(1 2 3);\nb 2\n(\n(0 1)\n(2 3)\n);\nc 0();\nd (2(1 2) 1(3));",
-                                         "counted");
+  const Dictionary d =
+      Dictionary::parse("a 3(1 2 3);\nb 2\n(\n(0 1)\n(2 3)\n);\nc 0();\nd (2(1 2) 1(3));", "counted");
   CHECK(d.get<Numbers>("a") == Numbers{1, 2, 3});
   CHECK(d.numberLists("b") == std::vector<Numbers>{{0, 1}, {2, 3}});
   CHECK(d.get<Numbers>("c").empty());
@@ -145,9 +147,11 @@ TEST_CASE("A counted list holds as many items as its count says", "[Dictionary]"
 TEST_CASE("A number and a list on one line are two items, not a counted list", "[Dictionary]") {
   const Dictionary d = Dictionary::parse("edges (arc 1 5 (1.1 0 0));\nsizes (2 (1 2 3));", "blockMeshDict");
   // Read as words, the fourth item is found to be a list of three: so '5' was kept as a word.
-  CHECK_THROWS_WITH(d.get<Words>("edges"),
-                    "blockMeshDict:1:16: entry 'edges': expected a word or a quoted string, found a list of 3 items");
-  CHECK_THROWS_WITH(d.numberLists("sizes"), "blockMeshDict:2:8: entry 'sizes': expected a list of numbers, found '2'");
+  CHECK_THROWS_WITH(
+      d.get<Words>("edges"),
+      "blockMeshDict:1:16: entry 'edges': expected a word or a quoted string, found a list of 3 items");
+  CHECK_THROWS_WITH(d.numberLists("sizes"),
+                    "blockMeshDict:2:8: entry 'sizes': expected a list of numbers, found '2'");
 }
 
 TEST_CASE("A uniform list N{value} is N copies of the value", "[Dictionary]") {
@@ -160,7 +164,8 @@ TEST_CASE("A uniform list N{value} is N copies of the value", "[Dictionary]") {
 
 TEST_CASE("A list may hold named and unnamed dictionaries", "[Dictionary]") {
   const Dictionary d = Dictionary::parse(
-      "regions\n(\n  column { type box; min (0 0); max (1 2); }\n  { type tank; }\n  tank\n  {\n    type tank;\n  }\n);\n",
+      "regions\n(\n  column { type box; min (0 0); max (1 2); }\n  { type tank; }\n  tank\n  {\n    type "
+      "tank;\n  }\n);\n",
       "system/blockParticlesDict");
   const std::vector<Dictionary> regions = d.dictList("regions");
   REQUIRE(regions.size() == 3);
@@ -185,8 +190,8 @@ TEST_CASE("A later duplicate key overrides the earlier value in the earlier plac
 }
 
 TEST_CASE("A sub-dictionary written twice is merged, the later entries overriding", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("p { solver PCG; tolerance 1e-6; }\np { tolerance 1e-8; maxIter 50; }",
-                                         "system/mpsSolution");
+  const Dictionary d = Dictionary::parse(
+      "p { solver PCG; tolerance 1e-6; }\np { tolerance 1e-8; maxIter 50; }", "system/mpsSolution");
   const Dictionary& p = d.subDict("p");
   CHECK(p.keys() == Words{"solver", "tolerance", "maxIter"});
   CHECK(p.get<std::string>("solver") == "PCG");
@@ -207,7 +212,8 @@ TEST_CASE("A variable expands to the value of an earlier entry", "[Dictionary]")
 TEST_CASE("A variable is looked up in the enclosing dictionaries and by scope", "[Dictionary]") {
   const Dictionary d = Dictionary::parse(
       "top 1;\n"
-      "a { x 2; b { x 3; fromOutside $top; nearest $x; parent $..x; parentPath $../x; grand $...top; root $:top; "
+      "a { x 2; b { x 3; fromOutside $top; nearest $x; parent $..x; parentPath $../x; grand $...top; root "
+      "$:top; "
       "self $.x; } }\n"
       "scoped $a.b.x;\n"
       "fromTop $:a.x;\n",
@@ -225,8 +231,8 @@ TEST_CASE("A variable is looked up in the enclosing dictionaries and by scope", 
 }
 
 TEST_CASE("key $sub; copies a sub-dictionary under the new key", "[Dictionary]") {
-  const Dictionary d = Dictionary::parse("defaults { solver PCG; tolerance 1e-6; }\np $defaults;\n",
-                                         "system/mpsSolution");
+  const Dictionary d =
+      Dictionary::parse("defaults { solver PCG; tolerance 1e-6; }\np $defaults;\n", "system/mpsSolution");
   REQUIRE(d.isDict("p"));
   const Dictionary& p = d.subDict("p");
   CHECK(p.name() == "system/mpsSolution/p");
@@ -270,7 +276,8 @@ TEST_CASE("Copies of a dictionary are independent and moves keep the contents", 
 TEST_CASE("A large dictionary of ten thousand lines parses whole", "[Dictionary]") {
   std::string text = "FoamFile { version 2.0; format ascii; class dictionary; object big; }\n";
   for (int block = 0; block < 1000; ++block) {
-    text += "block" + std::to_string(block) + "\n{\n  type box;\n  min (0 0 0);\n  max (1 2 3);\n  n 10;\n"
+    text += "block" + std::to_string(block) +
+            "\n{\n  type box;\n  min (0 0 0);\n  max (1 2 3);\n  n 10;\n"
             "  // comment\n  value $n;\n}\n";
   }
   const Dictionary d = Dictionary::parse(text, "big");
