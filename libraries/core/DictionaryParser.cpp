@@ -30,7 +30,8 @@ struct ValueSite {
 };
 
 std::optional<std::string> readFile(const fs::path& file) {
-  if (fs::is_directory(file)) return std::nullopt;
+  std::error_code unknown;
+  if (fs::is_directory(file, unknown)) return std::nullopt;
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream text;
