@@ -1,0 +1,83 @@
+#pragma once
+// The GPU backend: the stages of Backend.hpp as CUDA kernels, one thread per particle, over the same
+// per-particle formulas as the CPU backend (ParticleOperators.hpp, PressureMatrix.hpp), in double
+// precision, so that both agree to rounding. The state lives on the device for the whole run; only
+// getParticles copies it back (through pinned memory). Arrays exist only for the stages the plan
+// builds (ECS rates, p_hat, neighbour counts). Plain C++ header: device memory is held by the RAII
+// buffers of DeviceBuffer.hpp, the kernels are in CudaBackend.cu.
+#include "cuda/CudaNeighbourSearch.hpp"
+#include "cuda/CudaPressureSolver.hpp"
+#include "cuda/DeviceBuffer.hpp"
+#include "mps/Backend.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mps::cuda {
+
+// CUDA devices present (0 when there is no driver or no GPU; never throws).
+int gpuCount();
+// The name of device 0 (cudaGetDeviceProperties).
+std::string deviceName();
+
+template <int D>
+class CudaBackend final : public Backend<D> {
+ public:
+  CudaBackend(const MethodParameters<D>& parameters, const StepPlan& plan, const LinearSolverSettings& solver);
+
+  std::string name() const override;
+  void setParticles(const ParticleSet<D>& particles, const GridGeometry<D>& grid) override;
+  void getParticles(ParticleSet<D>& particles) override;
+  void checkpoint() override;
+  void rollback() override;
+  void buildNeighbours() override;
+  void startOfStepRates() override;
+  void predict(double dt) override;
+  void collide(double dt) override;
+  DensityStats numberDensityAndSurface() override;
+  void assemblePressureEquation(double dt) override;
+  LinearSolveReport solvePressure() override;
+  void equationOfState() override;
+  void correct(double dt) override;
+  StateCheck check(const Vec<D>& boxMin, const Vec<D>& boxMax) override;
+  void synchronize() override;
+  std::size_t memoryBytes() const override;
+
+  // For tests: host copies of the state of the last stages (same layout as the CPU backend's).
+  struct HostCsr {
+    std::vector<int> offset, index;
+    std::vector<double> value;
+  };
+  HostCsr neighbours() const;  // offset, index (value empty)
+  std::vector<double> numberDensities() const { return download(n_); }
+  std::vector<int> equations() const { return download(equation_); }
+  HostCsr matrix() const;
+  std::vector<double> rightHandSide() const;
+
+  // Device bytes a case of n particles is expected to need (checked against the free memory).
+  std::size_t estimatedBytes(std::size_t n) const;
+
+ private:
+  int size() const { return static_cast<int>(x_.size()); }
+
+  MethodParameters<D> parameters_;
+  StepPlan plan_;
+  GridGeometry<D> grid_;
+  CudaNeighbourSearch<D> search_;
+  CudaPressureSolver solver_;
+  int rows_ = 0;  // pressure unknowns of the last numberDensityAndSurface
+
+  DeviceBuffer<Vec<D>> x_{"positions"}, u_{"velocities"}, velocityChange_{"velocity changes"},
+      xSaved_{"checkpoint positions"}, uSaved_{"checkpoint velocities"};
+  DeviceBuffer<double> p_{"pressures"}, pSaved_{"checkpoint pressures"}, n_{"number densities"},
+      nPrev_{"start-of-step number densities (ECS)"}, dndtPrev_{"start-of-step number-density rates (ECS)"},
+      pHat_{"p_hat (standard/CMPS gradient)"};
+  DeviceBuffer<ParticleKind> kind_{"kinds"};
+  DeviceBuffer<int> equation_{"equation numbers"}, unknown_{"unknown flags"}, rowOf_{"row particles"},
+      rowLength_{"pressure row lengths"};
+  DeviceBuffer<unsigned char> partials_{"reduction inputs"}, reduced_{"reduction results"},
+      cubTemp_{"CUB temporary storage"};
+  PinnedBuffer<unsigned char> hostStaging_{"pinned host staging"};
+};
+
+}  // namespace mps::cuda

@@ -1,0 +1,65 @@
+#pragma once
+// The pressure equation on the GPU: the CSR matrix, right-hand side and solution, filled on the
+// device by the backend's assembly kernels, and a preconditioned conjugate-gradient solve with
+// cuSPARSE SpMV and fused vector kernels. Same algorithm and stopping rule as Eigen's
+// ConjugateGradient on the CPU (CpuPressureSolver.cpp): warm start, |r|^2 < tol^2 |b|^2 on the
+// recursive residual, the final residual |b - Ax|/|b| recomputed. The scalars of the iteration stay
+// on the device; the host looks at the convergence flag every `checkInterval` iterations only, and
+// iterations after convergence are skipped by the kernels themselves, so the reported count is exact.
+//   preconditioner diagonal: Jacobi; none: identity; DIC: not available on the GPU, Jacobi instead.
+//   solver BiCGStab: the matrix is symmetric positive definite, so PCG is used (said once).
+#include "cuda/DeviceBuffer.hpp"
+#include "mps/Backend.hpp"
+#include "mps/MethodSettings.hpp"
+
+struct cusparseContext;
+
+namespace mps::cuda {
+
+struct SolverScalars;  // device-side scalars of the iteration (CudaPressureSolver.cu)
+
+class CudaPressureSolver {
+ public:
+  explicit CudaPressureSolver(const LinearSolverSettings& settings);
+  ~CudaPressureSolver();
+  CudaPressureSolver(const CudaPressureSolver&) = delete;
+  CudaPressureSolver& operator=(const CudaPressureSolver&) = delete;
+
+  // Sizes the system: rows first (the row offsets are counted before the entries are known).
+  void resizeRows(int rows);
+  void resizeNonZeros(int nonZeros);
+  int rows() const { return rows_; }
+  int nonZeros() const { return nonZeros_; }
+  int* rowOffsets() { return rowOffsets_.data(); }
+  int* columns() { return columns_.data(); }
+  double* values() { return values_.data(); }
+  double* rightHandSide() { return rhs_.data(); }
+  double* solution() { return solution_.data(); }  // holds the warm start on entry
+  const int* rowOffsets() const { return rowOffsets_.data(); }
+  const int* columns() const { return columns_.data(); }
+  const double* values() const { return values_.data(); }
+  const double* rightHandSide() const { return rhs_.data(); }
+  const double* solution() const { return solution_.data(); }
+
+  LinearSolveReport solve();
+  std::size_t memoryBytes() const;
+
+  static constexpr int checkInterval = 10;
+
+ private:
+  double sumOfProducts(const double* a, const double* b);  // a . b over the rows, read back to the host
+
+  LinearSolverSettings settings_;
+  cusparseContext* handle_ = nullptr;
+  int rows_ = 0, nonZeros_ = 0;
+  DeviceBuffer<int> rowOffsets_{"pressure matrix row offsets"}, columns_{"pressure matrix columns"};
+  DeviceBuffer<double> values_{"pressure matrix values"}, rhs_{"pressure right-hand side"},
+      solution_{"pressure solution"}, residual_{"PCG residual"}, preconditioned_{"PCG z"},
+      direction_{"PCG direction"}, product_{"PCG A p"}, inverseDiagonal_{"Jacobi preconditioner"},
+      partials_{"PCG partial sums"};
+  DeviceBuffer<SolverScalars> scalars_{"PCG scalars"};
+  PinnedBuffer<SolverScalars> hostScalars_{"PCG scalars (host)"};
+  DeviceBuffer<unsigned char> spmvBuffer_{"cuSPARSE SpMV buffer"};
+};
+
+}  // namespace mps::cuda
