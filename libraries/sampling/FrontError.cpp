@@ -50,6 +50,11 @@ ShiftSearch bestShift(const Series& simulated, const Series& reference, double s
       best = shift;
     }
   }
+  if (bestRms == std::numeric_limits<double>::infinity()) {
+    search.shift = std::numeric_limits<double>::quiet_NaN();
+    search.measures = compareWithReference(simulated, reference, shiftMin);
+    return search;
+  }
   // The RMS is piecewise smooth in the shift; within one scan step of the best sample it is taken
   // as unimodal, which golden-section search needs.
   const double invPhi = (std::sqrt(5.0) - 1.0) / 2.0;

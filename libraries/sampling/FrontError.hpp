@@ -31,7 +31,8 @@ struct ShiftSearch {
 };
 
 // Scans [shiftMin, shiftMax] in 1000 steps, then refines around the best step by golden-section
-// search to 1e-9 of the range. Shifts that leave no reference point in range are skipped.
+// search to 1e-9 of the range. Shifts that leave no reference point in range are skipped; when every
+// shift does, the shift is NaN and the measures have zero points.
 ShiftSearch bestShift(const Series& simulated, const Series& reference, double shiftMin, double shiftMax);
 
 // Steps of the scan in bestShift (also written into error.dat).

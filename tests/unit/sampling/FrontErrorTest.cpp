@@ -37,6 +37,9 @@ TEST_CASE("no reference point in the simulated range gives NaN errors and zero p
   CHECK(m.points == 0);
   CHECK(std::isnan(m.rms));
   CHECK(std::isnan(m.max));
+  const mps::ShiftSearch search = mps::bestShift(simulated, reference, -0.5, 0.5);
+  CHECK(std::isnan(search.shift));
+  CHECK(search.measures.points == 0);
 }
 
 TEST_CASE("a reference lagging the simulation by 0.2 in T is matched by the shift dT = +0.2", "") {
