@@ -91,7 +91,7 @@ TEST_CASE("the series lists a vtp left by an earlier run even without a series f
   CHECK(series[1].time == 0.1);
 }
 
-TEST_CASE("-fields restricts the point arrays; positions are always the points", "") {
+TEST_CASE("the fields option restricts the point arrays, and positions are always the points", "") {
   ScratchFolder folder("damBreak");
   writeTimes(folder.dir());
   std::ostringstream log;
@@ -102,7 +102,7 @@ TEST_CASE("-fields restricts the point arrays; positions are always the points",
   CHECK_THAT(log.str(), Catch::Contains("Warning: time 0.1 has no field 'nonsense'"));
 }
 
-TEST_CASE("-ascii writes text vtp files", "") {
+TEST_CASE("the ascii option writes text vtp files", "") {
   ScratchFolder folder("damBreak");
   writeTimes(folder.dir());
   std::ostringstream log;
