@@ -92,7 +92,7 @@ TEST_CASE("Without options the case is the current folder", "[CommandLine]") {
   CHECK(out.str().empty());
 }
 
-TEST_CASE("-case takes a folder with one dash, two dashes or '='", "[CommandLine]") {
+TEST_CASE("The -case option takes a folder with one dash, two dashes or '='", "[CommandLine]") {
   const auto [first, second] = GENERATE(table<std::string, std::string>(
       {{"-case", "cases/damBreak"}, {"--case", "cases/damBreak"}, {"-case=cases/damBreak", ""}}));
   CommandLine commandLine("tool", "");
@@ -165,7 +165,7 @@ TEST_CASE("A bad or missing option value is an error naming the option", "[Comma
   CHECK_THAT(parseError(commandLine, {"stray"}), Catch::StartsWith("tool: "));
 }
 
-TEST_CASE("-help prints the usage, the description and the options, and parse returns false",
+TEST_CASE("The -help option prints the usage, the description and the options, and parse returns false",
           "[CommandLine]") {
   CommandLine commandLine("blockParticles", "Fills 0/ with particles");
   commandLine.addTimeSelection();

@@ -70,7 +70,8 @@ TEST_CASE("An empty -time selects every time", "[TimeDirectories]") {
   CHECK(select({"0", "0.1", "0.2"}, "") == Names{"0", "0.1", "0.2"});
 }
 
-TEST_CASE("-time selects single values, ranges and open ranges, comma-separated", "[TimeDirectories]") {
+TEST_CASE("The -time option selects single values, ranges and open ranges, comma-separated",
+          "[TimeDirectories]") {
   const Names all = {"0", "0.1", "0.2", "0.30000000000000004", "0.5", "1", "2"};
   CHECK(select(all, "0.1") == Names{"0.1"});
   CHECK(select(all, "0.3") == Names{"0.30000000000000004"});  // within the relative 1e-9
@@ -81,13 +82,13 @@ TEST_CASE("-time selects single values, ranges and open ranges, comma-separated"
   CHECK(select(all, "0.15,2") == Names{"2"});  // no time near 0.15: that part selects nothing
 }
 
-TEST_CASE("-latestTime selects the last time, added to what -time selects", "[TimeDirectories]") {
+TEST_CASE("The -latestTime option selects the last time, added to what -time selects", "[TimeDirectories]") {
   const Names all = {"0", "0.1", "0.2"};
   CHECK(select(all, "", true) == Names{"0.2"});
   CHECK(select(all, "0", true) == Names{"0", "0.2"});
 }
 
-TEST_CASE("-noZero leaves out time 0", "[TimeDirectories]") {
+TEST_CASE("The -noZero option leaves out time 0", "[TimeDirectories]") {
   CHECK(select({"0", "0.1", "0.2"}, "", false, true) == Names{"0.1", "0.2"});
   CHECK(select({"0", "0.1"}, ":0.1", false, true) == Names{"0.1"});
 }
