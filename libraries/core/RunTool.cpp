@@ -13,12 +13,19 @@ namespace mps {
 namespace {
 
 std::string buildDescription() {
+#if defined(__clang__)
+  const char* compiler = "clang " __clang_version__;
+#elif defined(__GNUC__)
+  const char* compiler = "g++ " __VERSION__;
+#else
+  const char* compiler = "unknown compiler";
+#endif
 #ifdef NDEBUG
   const char* checks = "optimised";
 #else
   const char* checks = "debug (assertions on)";
 #endif
-  return std::string(MPS_VERSION "-" MPS_GIT_COMMIT ", compiler ") + __VERSION__ + ", " + checks;
+  return std::string(MPS_VERSION "-" MPS_GIT_COMMIT ", ") + compiler + ", " + checks;
 }
 
 std::string hostName() {
