@@ -11,13 +11,24 @@ namespace {
 // The initial lattice written with every digit unless controlDict asks otherwise.
 constexpr int fullPrecision = 17;
 
+// A case with later time folders would restart from them (startFrom latestTime), not from the new 0/.
+void warnAboutLaterTimes(const std::filesystem::path& caseDir, std::ostream& out) {
+  std::string later;
+  for (const TimeDirectory& t : listTimes(caseDir))
+    if (t.value > 0.0) later += " " + t.name;
+  if (!later.empty())
+    out << "Warning: " << caseDir.string() << " has later time folders (" << later.substr(1)
+        << "); a solver started from latestTime continues from them, not from the new 0/\n";
+}
+
 template <int D>
 void generateAndWrite(const std::filesystem::path& caseDir, const Dictionary& dict, std::ostream& out) {
+  const WriteOptions options = initialWriteOptions(caseDir);
   const BlockParticles<D> made = generateBlockParticles<D>(dict, out);
   printReport(made.report, out);
-  writeTimeDirectory(caseDir, "0", particleFields(made.particles), initialWriteOptions(caseDir),
-                     std::nullopt);
+  writeTimeDirectory(caseDir, "0", particleFields(made.particles), options, std::nullopt);
   out << "Wrote " << (caseDir / "0").string() << " (positions U p kind id)\n";
+  warnAboutLaterTimes(caseDir, out);
 }
 
 }  // namespace

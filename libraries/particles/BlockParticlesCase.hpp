@@ -1,7 +1,8 @@
 #pragma once
 // The blockParticles tool on a case folder: reads system/blockParticlesDict, fills the regions with
 // particles (BlockParticles.hpp) and writes the initial time folder 0/ (positions, U, p = 0, kind, id),
-// atomically, then prints the particle counts per region and per kind.
+// atomically, then prints the particle counts per region and per kind, and warns when the case has later
+// time folders (a solver started from latestTime would continue from those).
 //
 // Format of 0/: controlDict's writeFormat (ascii | binary) and writePrecision when system/controlDict has
 // them; otherwise ascii with 17 significant digits, which reproduces the lattice positions exactly. 0/ holds

@@ -362,6 +362,7 @@ TEST_CASE("blockParticles on a case writes 0/ that reads back as the generated p
     CHECK(read.pressure[i] == 0.0);
   }
   CHECK(listFields(dir / "0") == std::vector<std::string>{"U", "id", "kind", "p", "positions"});
+  CHECK_THAT(log.str(), !Contains("later time folders"));
   std::filesystem::remove_all(dir);
 }
 
@@ -369,5 +370,16 @@ TEST_CASE("blockParticles on a case without blockParticlesDict is an error namin
   const auto dir = freshCase("missing");
   std::ostringstream log;
   CHECK_THROWS_WITH(runBlockParticles(dir, log), Contains("blockParticlesDict"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("blockParticles warns when the case has later time folders that a restart would use") {
+  const auto dir = freshCase("later");
+  writeText(dir / "system" / "blockParticlesDict",
+            "dimension 2;\nspacing 0.1;\nregions { water { type fluid; min (0 0); max (1 1); } }\n");
+  std::filesystem::create_directories(dir / "0.5");
+  std::ostringstream log;
+  runBlockParticles(dir, log);
+  CHECK_THAT(log.str(), Contains("Warning") && Contains("later time folders (0.5)"));
   std::filesystem::remove_all(dir);
 }
