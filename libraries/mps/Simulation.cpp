@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "core/TimeDirectories.hpp"
 #include "mps/MethodParameters.hpp"
+#include "mps/StepSequence.hpp"
 #include "mps/TimeStepControl.hpp"
 #include "particles/ParticleFields.hpp"
 
@@ -19,38 +20,6 @@ namespace mps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Accumulates wall time per phase, in first-use order.
-class PhaseTimer {
- public:
-  template <class Body>
-  auto time(const std::string& phase, const std::function<void()>& sync, Body&& body) {
-    const auto start = Clock::now();
-    if constexpr (std::is_void_v<decltype(body())>) {
-      body();
-      sync();
-      add(phase, start);
-    } else {
-      auto result = body();
-      sync();
-      add(phase, start);
-      return result;
-    }
-  }
-  const std::vector<PhaseTime>& phases() const { return phases_; }
-
- private:
-  void add(const std::string& phase, Clock::time_point start) {
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
-    for (auto& p : phases_)
-      if (p.phase == phase) {
-        p.seconds += s;
-        return;
-      }
-    phases_.push_back({phase, s});
-  }
-  std::vector<PhaseTime> phases_;
-};
 
 TimeDirectory startDirectory(const std::filesystem::path& caseDir, const RunControl& rc) {
   const std::vector<TimeDirectory> times = listTimes(caseDir);
@@ -234,18 +203,13 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
     log << "Time = " << timeName(tNew, rc.timePrecision) << "\n\n";
 
     backend->checkpoint();
-    if (plan.startOfStepNeighbours) timer.time("neighbour search", sync, [&] { backend->buildNeighbours(); });
-    if (plan.startOfStepRates) timer.time("number density", sync, [&] { backend->startOfStepRates(); });
-    timer.time("explicit terms", sync, [&] { backend->predict(dt); });
-    timer.time("neighbour search", sync, [&] { backend->buildNeighbours(); });
-    if (plan.collision) timer.time("explicit terms", sync, [&] { backend->collide(dt); });
-    const DensityStats density = timer.time("number density", sync, [&] { return backend->numberDensityAndSurface(); });
+    const StepReport step = runStep(*backend, plan, dt, timer);
+    const DensityStats& density = step.density;
     log << "Number density: mean error = " << density.meanError << ", max error = " << density.maxError
         << ", free surface = " << density.surfaceCount << "\n";
     std::string failure;
     if (plan.implicitPressure) {
-      timer.time("matrix assembly", sync, [&] { backend->assemblePressureEquation(dt); });
-      const LinearSolveReport solve = timer.time("solve", sync, [&] { return backend->solvePressure(); });
+      const LinearSolveReport& solve = step.solve;
       summary.solverIterations += solve.iterations;
       log << modelName(settings.linearSolver.solver) << ":  Solving for p, Initial residual = " << solve.initialResidual
           << ", Final residual = " << solve.finalResidual << ", No Iterations " << solve.iterations << "\n";
@@ -256,10 +220,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
       if (unconvergedInARow >= 2)
         failure = "the pressure solver did not converge within maxIter " + std::to_string(settings.linearSolver.maxIter) +
                   " two steps in a row (final residual " + std::to_string(solve.finalResidual) + ")";
-    } else {
-      timer.time("matrix assembly", sync, [&] { backend->equationOfState(); });
     }
-    timer.time("correction", sync, [&] { backend->correct(dt); });
     const StateCheck state = backend->check(boxMin, boxMax);
     if (failure.empty() && state.firstNonFinite >= 0)
       failure = "particle " + std::to_string(particles.id[state.firstNonFinite]) +

@@ -4,6 +4,7 @@
 // diagnosis after writing the last good time.
 #include "mps/Backend.hpp"
 #include "mps/MethodSettings.hpp"
+#include "mps/PhaseTimer.hpp"
 #include "mps/RunControl.hpp"
 
 #include <filesystem>
@@ -19,11 +20,6 @@ namespace mps {
 template <int D>
 using BackendFactory = std::function<std::unique_ptr<Backend<D>>(const MethodParameters<D>&, const StepPlan&,
                                                                   const LinearSolverSettings&)>;
-
-struct PhaseTime {
-  std::string phase;
-  double seconds = 0.0;
-};
 
 struct RunSummary {
   long steps = 0;
