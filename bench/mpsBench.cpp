@@ -1,0 +1,275 @@
+// mpsBench: times the MPS step on dam-break particle sets built in memory (no case folder), on the
+// GPU and on the CPU (one thread and all threads), phase by phase under the solver's own phase
+// names (the step sequence of mps/StepSequence.hpp), and writes one table row per run.
+//
+//   mpsBench [-steps N] [-cpuBudget SECONDS] [-series paper|2d|3d|all] [-out FILE] [-noGpu] [-noCpu]
+//
+// Series (l0 = 0.01 m, dt = 1e-3 s fixed, defaults of MethodSettings.hpp, rho 1000, nu 1e-6):
+//   paper  the paper's 2D dam breaks: water column L = H = 0.3 .. 0.7 m on a floor of 4L
+//   2d     2D size series, L = H = 1 .. 8 m (10 k .. 640 k fluid particles)
+//   3d     3D size series, L = H = 0.2 .. 1.3 m, depth L/2 (4 k .. 1.1 M fluid particles)
+// A CPU run whose time, estimated from the last CPU run of the same thread count, exceeds
+// -cpuBudget seconds (default 600) is skipped and listed as such.
+#include "DamBreakParticles.hpp"
+#include "cpu/CpuBackend.hpp"
+#include "mps/MethodParameters.hpp"
+#include "mps/StepSequence.hpp"
+#ifdef MPS_HAVE_CUDA
+#include "cuda/CudaBackend.hpp"
+#endif
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef MPS_BENCH_COMMIT
+#define MPS_BENCH_COMMIT "unknown"
+#endif
+
+namespace mps::bench {
+namespace {
+
+struct Options {
+  int steps = 100;
+  double cpuBudget = 600.0;
+  std::string series = "all";
+  std::string out = "mpsBench.txt";
+  bool gpu = true;
+  bool cpu = true;
+};
+
+struct Case {
+  std::string name;
+  int dimension;
+  double length, height, depth;  // water column [m]
+};
+
+std::vector<Case> cases(const std::string& series) {
+  std::vector<Case> list;
+  const bool all = series == "all";
+  if (all || series == "paper")
+    for (double L : {0.3, 0.4, 0.5, 0.6, 0.7}) list.push_back({"paper2D-L" + std::to_string(L).substr(0, 3), 2, L, L, 0});
+  if (all || series == "2d")
+    for (double L : {1.0, 2.0, 4.0, 8.0}) list.push_back({"size2D-L" + std::to_string(static_cast<int>(L)), 2, L, L, 0});
+  if (all || series == "3d")
+    for (double L : {0.2, 0.4, 0.8, 1.3})
+      list.push_back({"size3D-L" + std::to_string(L).substr(0, 3), 3, L, L, L / 2});
+  return list;
+}
+
+struct Row {
+  std::string caseName;
+  std::size_t particles = 0;
+  std::string device;
+  int threads = 0;
+  double msPerStep = 0.0;
+  double iterationsPerStep = 0.0;
+  std::size_t memoryBytes = 0;
+  std::vector<PhaseTime> phases;
+  std::string note;
+};
+
+MethodSettings settingsFor(int dimension) {
+  MethodSettings s;  // the defaults of MethodSettings.hpp
+  s.dimension = dimension;
+  s.spacing = 0.01;
+  s.rho = 1000.0;
+  s.nu = 1e-6;
+  s.g = {0.0, 0.0, 0.0};
+  s.g[dimension - 1] = -9.81;
+  return s;
+}
+
+template <int D>
+ParticleSet<D> particlesFor(const Case& c, double l0) {
+  DamBreakShape<D> shape;
+  shape.l0 = l0;
+  shape.water[0] = c.length;
+  shape.tank[0] = 4.0 * c.length;  // floor 4L
+  if (D == 3) shape.water[1] = shape.tank[1] = c.depth;
+  shape.water[D - 1] = c.height;
+  shape.tank[D - 1] = 1.2 * c.height;
+  return damBreakParticles(shape);
+}
+
+template <int D>
+Row runOnce(const Case& c, const ParticleSet<D>& particles, Backend<D>& backend, const StepPlan& plan,
+            const Domain<D>& domain, int steps) {
+  const double dt = 1e-3;
+  backend.setParticles(particles, domain.grid);
+  PhaseTimer warmUp, timer;
+  backend.checkpoint();
+  runStep<D>(backend, plan, dt, warmUp);  // first step: allocations, not timed
+  backend.check(domain.lo, domain.hi);
+  long iterations = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) {
+    backend.checkpoint();
+    iterations += runStep<D>(backend, plan, dt, timer).solve.iterations;
+    const StateCheck state = backend.check(domain.lo, domain.hi);
+    if (state.firstNonFinite >= 0) throw Error(c.name + ": the run diverged at step " + std::to_string(s + 1));
+  }
+  backend.synchronize();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Row row;
+  row.caseName = c.name;
+  row.particles = particles.size();
+  row.msPerStep = 1e3 * seconds / steps;
+  row.iterationsPerStep = static_cast<double>(iterations) / steps;
+  row.memoryBytes = backend.memoryBytes();
+  row.phases = timer.phases();
+  return row;
+}
+
+std::string phaseShares(const Row& r) {
+  double total = 0.0;
+  for (const auto& p : r.phases) total += p.seconds;
+  std::ostringstream o;
+  for (const auto& p : r.phases)
+    o << p.phase << " " << std::fixed << std::setprecision(1) << (total > 0 ? 100.0 * p.seconds / total : 0.0)
+      << "%; ";
+  return o.str();
+}
+
+void printRow(std::ostream& out, const Row& r) {
+  out << std::left << std::setw(16) << r.caseName << std::right << std::setw(10) << r.particles << "  "
+      << std::left << std::setw(28) << r.device.substr(0, 27) << std::right << std::setw(4) << r.threads;
+  if (!r.note.empty()) {
+    out << "  " << r.note << "\n";
+    return;
+  }
+  const double pps = r.msPerStep > 0 ? r.particles / (r.msPerStep * 1e-3) : 0.0;
+  out << std::fixed << std::setprecision(3) << std::setw(12) << r.msPerStep << std::scientific << std::setprecision(3)
+      << std::setw(12) << pps << std::fixed << std::setprecision(1) << std::setw(9) << r.iterationsPerStep
+      << std::setw(10) << r.memoryBytes / (1024.0 * 1024.0) << std::setw(8) << std::setprecision(0)
+      << static_cast<double>(r.memoryBytes) / r.particles << "  " << phaseShares(r) << std::defaultfloat << "\n";
+}
+
+void printHeader(std::ostream& out) {
+  out << std::left << std::setw(16) << "case" << std::right << std::setw(10) << "particles" << "  " << std::left
+      << std::setw(28) << "device" << std::right << std::setw(4) << "thr" << std::setw(12) << "ms/step"
+      << std::setw(12) << "part-step/s" << std::setw(9) << "PCG it" << std::setw(10) << "MiB" << std::setw(8)
+      << "B/part" << "  phase shares\n";
+}
+
+template <int D>
+void runCase(const Case& c, const Options& o, std::map<int, double>& cpuSecondsPerParticleStep,
+             const std::function<void(const Row&)>& emit) {
+  const MethodSettings s = settingsFor(D);
+  const MethodParameters<D> parameters = makeMethodParameters<D>(s);
+  const ParticleSet<D> particles = particlesFor<D>(c, s.spacing);
+  const StepPlan plan = makeStepPlan(s, particles.count(ParticleKind::wall), particles.count(ParticleKind::dummy));
+  const Domain<D> domain = damBreakDomain(particles, parameters.searchRadius);
+#ifdef MPS_HAVE_CUDA
+  if (o.gpu && cuda::gpuCount() > 0) {
+    cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver);
+    Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
+    row.device = cuda::deviceName();
+    row.threads = 0;
+    emit(row);
+  }
+#endif
+  if (!o.cpu) return;
+  for (int threads : {1, omp_get_num_procs()}) {
+    omp_set_num_threads(threads);
+    const auto known = cpuSecondsPerParticleStep.find(threads);
+    const double estimate = known == cpuSecondsPerParticleStep.end()
+                                ? 0.0
+                                : known->second * static_cast<double>(particles.size()) * (o.steps + 1);
+    if (estimate > o.cpuBudget) {
+      Row skipped;
+      skipped.caseName = c.name;
+      skipped.particles = particles.size();
+      skipped.device = "cpu";
+      skipped.threads = threads;
+      std::ostringstream note;
+      note << "skipped: estimated " << std::fixed << std::setprecision(0) << estimate << " s > budget " << o.cpuBudget
+           << " s";
+      skipped.note = note.str();
+      emit(skipped);
+      continue;
+    }
+    cpu::CpuBackend<D> cpu(parameters, plan, s.linearSolver);
+    Row row = runOnce<D>(c, particles, cpu, plan, domain, o.steps);
+    row.device = "cpu";
+    row.threads = threads;
+    cpuSecondsPerParticleStep[threads] = row.msPerStep * 1e-3 / static_cast<double>(particles.size());
+    emit(row);
+    if (threads == omp_get_num_procs()) break;  // a one-core machine: one CPU run is enough
+  }
+}
+
+Options parse(int argc, char* argv[]) {
+  Options o;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw Error("option " + arg + " needs a value");
+      return argv[++a];
+    };
+    if (arg == "-steps") o.steps = std::stoi(value());
+    else if (arg == "-cpuBudget") o.cpuBudget = std::stod(value());
+    else if (arg == "-series") o.series = value();
+    else if (arg == "-out") o.out = value();
+    else if (arg == "-noGpu") o.gpu = false;
+    else if (arg == "-noCpu") o.cpu = false;
+    else throw Error("unknown option " + arg +
+                     " (options: -steps N -cpuBudget SECONDS -series paper|2d|3d|all -out FILE -noGpu -noCpu)");
+  }
+  if (o.steps < 1) throw Error("option -steps: must be >= 1");
+  if (cases(o.series).empty()) throw Error("option -series: '" + o.series + "' is not one of: paper 2d 3d all");
+  return o;
+}
+
+}  // namespace
+}  // namespace mps::bench
+
+int main(int argc, char* argv[]) {
+  using namespace mps::bench;
+  try {
+    const Options o = parse(argc, argv);
+    std::ofstream file(o.out);
+    if (!file) throw mps::Error("cannot write " + o.out);
+    const std::time_t now = std::time(nullptr);
+    std::ostringstream header;
+    header << "# mpsBench, " << std::put_time(std::localtime(&now), "%Y-%m-%d %H:%M") << ", commit " << MPS_BENCH_COMMIT
+           << ", " << o.steps << " steps of dt 1e-3 s, l0 0.01 m, default scheme\n";
+#ifdef MPS_HAVE_CUDA
+    header << "# GPU: " << (mps::cuda::gpuCount() > 0 ? mps::cuda::deviceName() : std::string("none")) << "\n";
+#else
+    header << "# GPU: this build has no GPU backend\n";
+#endif
+    header << "# CPU: " << omp_get_num_procs() << " hardware threads; CPU runs over " << o.cpuBudget
+           << " s (estimated) are skipped\n";
+    std::cout << header.str();
+    file << header.str();
+    printHeader(std::cout);
+    printHeader(file);
+    std::map<int, double> cpuRate2, cpuRate3;
+    const auto emit = [&](const Row& r) {
+      printRow(std::cout, r);
+      printRow(file, r);
+      std::cout.flush();
+      file.flush();
+    };
+    for (const Case& c : cases(o.series)) {
+      if (c.dimension == 2) runCase<2>(c, o, cpuRate2, emit);
+      else runCase<3>(c, o, cpuRate3, emit);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "mpsBench: " << e.what() << "\n";
+    return 1;
+  }
+}

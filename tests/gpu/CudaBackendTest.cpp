@@ -1,0 +1,254 @@
+// Each stage of the GPU backend against the CPU backend on the same particles, for several schemes,
+// in 2D and 3D. Both backends run the same per-particle formulas in double precision over the same
+// neighbour order, so they differ only where the hardware rounds differently (nvcc contracts a*b+c
+// into fused multiply-adds, the reductions sum in another order) and where the two PCG solves stop
+// at different iterates within their tolerance. The tolerances below say which applies.
+#include "BackendPair.hpp"
+#include "mps/StepSequence.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+using namespace mps;
+using namespace mps::test;
+
+namespace {
+
+constexpr double dt = 1e-3;
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+// max_i |gpu_i - cpu_i| <= relative * max_i |cpu_i|, reporting the worst entry when it fails.
+void requireClose(const std::vector<double>& gpu, const std::vector<double>& cpu, double relative,
+                  const std::string& what) {
+  REQUIRE(gpu.size() == cpu.size());
+  const double scale = maxAbs(cpu);
+  std::size_t worst = 0;
+  double worstDifference = 0.0;
+  for (std::size_t i = 0; i < cpu.size(); ++i) {
+    const double d = std::fabs(gpu[i] - cpu[i]);
+    if (!(d <= worstDifference)) {
+      worstDifference = d;
+      worst = i;
+    }
+  }
+  INFO(what << ": worst entry " << worst << " gpu " << (gpu.empty() ? 0.0 : gpu[worst]) << " cpu "
+            << (cpu.empty() ? 0.0 : cpu[worst]) << ", difference " << worstDifference << ", scale " << scale);
+  REQUIRE(worstDifference <= relative * scale);
+}
+
+template <int D>
+std::vector<double> flatten(const std::vector<Vec<D>>& v) {
+  std::vector<double> out;
+  out.reserve(v.size() * D);
+  for (const auto& x : v)
+    for (int k = 0; k < D; ++k) out.push_back(x[k]);
+  return out;
+}
+
+template <int D>
+void requireSameNeighbours(BackendPair<D>& b) {
+  const NeighbourList cpu = b.cpu.neighbours();
+  const auto gpu = b.gpu.neighbours();
+  const int n = static_cast<int>(b.particles.size());
+  REQUIRE(gpu.offset == std::vector<int>(cpu.offset, cpu.offset + n + 1));
+  REQUIRE(gpu.index == std::vector<int>(cpu.index, cpu.index + cpu.offset[n]));
+}
+
+template <int D>
+void compareStages(const Scheme& scheme) {
+  INFO(D << "D, scheme " << scheme.name);
+  BackendPair<D> b(scheme.settings);
+  const StepPlan& plan = b.plan;
+  const ParticleSet<D> initial = b.particles;
+  b.gpu.checkpoint();
+
+  // Neighbour lists at the start of the step: the same pairs in the same (ascending) order.
+  for (Backend<D>* backend : {static_cast<Backend<D>*>(&b.cpu), static_cast<Backend<D>*>(&b.gpu)}) {
+    backend->buildNeighbours();
+    if (plan.startOfStepRates) backend->startOfStepRates();
+    backend->predict(dt);
+  }
+  requireSameNeighbours(b);  // (built at the identical input positions: exact)
+
+  for (Backend<D>* backend : {static_cast<Backend<D>*>(&b.cpu), static_cast<Backend<D>*>(&b.gpu)}) {
+    backend->buildNeighbours();
+    if (plan.collision) backend->collide(dt);
+  }
+  // At the predicted positions (equal to rounding; no pair lies within rounding of the radius).
+  requireSameNeighbours(b);
+
+  // Number densities to 1e-12 of n0 (one sum of kernel values in the same order; FMA rounding only),
+  // hence the same free-surface flags and equation numbers, exactly.
+  const DensityStats cpuStats = b.cpu.numberDensityAndSurface();
+  const DensityStats gpuStats = b.gpu.numberDensityAndSurface();
+  requireClose(b.gpu.numberDensities(), b.cpu.numberDensities(), 1e-12, "number density");
+  REQUIRE(b.gpu.equations() == b.cpu.equations());
+  REQUIRE(gpuStats.unknowns == cpuStats.unknowns);
+  REQUIRE(gpuStats.surfaceCount == cpuStats.surfaceCount);
+  REQUIRE(gpuStats.meanError == Approx(cpuStats.meanError).epsilon(1e-10));  // sums in another order
+  REQUIRE(gpuStats.maxError == Approx(cpuStats.maxError).epsilon(1e-10));
+  REQUIRE(cpuStats.unknowns > 0);
+
+  if (plan.implicitPressure) {
+    b.cpu.assemblePressureEquation(dt);
+    b.gpu.assemblePressureEquation(dt);
+    // The CSR structure exactly (same rows, same ascending columns); each entry to 1e-12 of the
+    // largest entry of its row (the diagonal: a sum of positive Laplacian weights, no cancellation).
+    const cpu::SparseMatrix& A = b.cpu.matrix();
+    const auto G = b.gpu.matrix();
+    const int rows = static_cast<int>(A.rows());
+    REQUIRE(G.offset == std::vector<int>(A.outerIndexPtr(), A.outerIndexPtr() + rows + 1));
+    REQUIRE(G.index == std::vector<int>(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()));
+    for (int r = 0; r < rows; ++r) {
+      double rowScale = 0.0;
+      for (int k = G.offset[r]; k < G.offset[r + 1]; ++k) rowScale = std::max(rowScale, std::fabs(A.valuePtr()[k]));
+      for (int k = G.offset[r]; k < G.offset[r + 1]; ++k) {
+        INFO("matrix row " << r << " entry " << k);
+        REQUIRE(std::fabs(G.value[k] - A.valuePtr()[k]) <= 1e-12 * rowScale);
+      }
+    }
+    // The right-hand side to 1e-12 of its largest entry (HS sums signed terms: relative to each
+    // entry would measure cancellation, not the backends).
+    const Eigen::VectorXd& rhs = b.cpu.rightHandSide();
+    requireClose(b.gpu.rightHandSide(), std::vector<double>(rhs.data(), rhs.data() + rhs.size()), 1e-12,
+                 "right-hand side");
+
+    // Both solves converge to the tolerance 1e-10; their iterates differ by at most about
+    // cond(A) * 1e-10, which for these small systems stays below 1e-6 of the largest pressure.
+    const LinearSolveReport cpuSolve = b.cpu.solvePressure();
+    const LinearSolveReport gpuSolve = b.gpu.solvePressure();
+    REQUIRE(cpuSolve.converged);
+    REQUIRE(gpuSolve.converged);
+    REQUIRE(gpuSolve.unknowns == cpuSolve.unknowns);
+    REQUIRE(gpuSolve.initialResidual == Approx(cpuSolve.initialResidual).epsilon(1e-8));
+    REQUIRE(gpuSolve.finalResidual <= 1e-10 * (1.0 + 1e-6));
+    // The same algorithm and stopping rule; rounding in alpha and beta may move the stop a little.
+    REQUIRE(std::abs(gpuSolve.iterations - cpuSolve.iterations) <= 2 + cpuSolve.iterations / 10);
+  } else {
+    b.cpu.equationOfState();
+    b.gpu.equationOfState();
+  }
+  ParticleSet<D> cpuState = initial, gpuState = initial;
+  b.cpu.getParticles(cpuState);
+  b.gpu.getParticles(gpuState);
+  // Implicit: the solver bound above; equation of state: 1e-12 (one pow of equal densities).
+  requireClose(gpuState.pressure, cpuState.pressure, plan.implicitPressure ? 1e-6 : 1e-12, "pressure");
+
+  b.cpu.correct(dt);
+  b.gpu.correct(dt);
+  b.cpu.getParticles(cpuState);
+  b.gpu.getParticles(gpuState);
+  // The pressures above differ by up to 1e-6 of their maximum, and so do the pressure-driven
+  // velocity changes: 1e-6 of the largest speed, 1e-9 of the tank's size for the positions.
+  requireClose(flatten(gpuState.velocity), flatten(cpuState.velocity), 1e-6, "velocity after one step");
+  requireClose(flatten(gpuState.position), flatten(cpuState.position), 1e-9, "position after one step");
+  const StateCheck cpuCheck = b.cpu.check(b.domain.lo, b.domain.hi);
+  const StateCheck gpuCheck = b.gpu.check(b.domain.lo, b.domain.hi);
+  REQUIRE(gpuCheck.maxSpeed == Approx(cpuCheck.maxSpeed).epsilon(1e-6));
+  REQUIRE(gpuCheck.kineticEnergy == Approx(cpuCheck.kineticEnergy).epsilon(1e-6));
+  REQUIRE(gpuCheck.firstNonFinite == -1);
+  REQUIRE(gpuCheck.firstOutside == -1);
+
+  // Rollback restores the checkpoint bit for bit.
+  b.gpu.rollback();
+  b.gpu.getParticles(gpuState);
+  REQUIRE(flatten(gpuState.position) == flatten(initial.position));
+  REQUIRE(flatten(gpuState.velocity) == flatten(initial.velocity));
+  REQUIRE(gpuState.pressure == initial.pressure);
+}
+
+// N full steps (the solver's own step sequence) with a tight solver tolerance (1e-12), so that the
+// solves agree to rounding: positions and velocities then stay within 1e-8 of their largest value.
+template <int D>
+void compareSteps(Scheme scheme, int steps) {
+  INFO(D << "D, scheme " << scheme.name << ", " << steps << " steps");
+  scheme.settings.linearSolver.tolerance = 1e-12;
+  BackendPair<D> b(scheme.settings);
+  PhaseTimer cpuTimer, gpuTimer;
+  for (int s = 0; s < steps; ++s) {
+    INFO("step " << s + 1);
+    b.cpu.checkpoint();
+    b.gpu.checkpoint();
+    const StepReport cpuStep = runStep<D>(b.cpu, b.plan, dt, cpuTimer);
+    const StepReport gpuStep = runStep<D>(b.gpu, b.plan, dt, gpuTimer);
+    REQUIRE(gpuStep.density.unknowns == cpuStep.density.unknowns);
+    // 1e-12 sits near the attainable accuracy of these systems, so the converged flags (which test
+    // the recomputed residual against it) may differ; both residuals must still be tiny.
+    REQUIRE(gpuStep.solve.finalResidual <= 1e-10);
+    REQUIRE(cpuStep.solve.finalResidual <= 1e-10);
+    const StateCheck c = b.cpu.check(b.domain.lo, b.domain.hi), g = b.gpu.check(b.domain.lo, b.domain.hi);
+    REQUIRE(c.firstNonFinite == -1);
+    REQUIRE(g.firstNonFinite == -1);
+  }
+  ParticleSet<D> cpuState = b.particles, gpuState = b.particles;
+  b.cpu.getParticles(cpuState);
+  b.gpu.getParticles(gpuState);
+  requireClose(flatten(gpuState.position), flatten(cpuState.position), 1e-8, "positions after the steps");
+  requireClose(flatten(gpuState.velocity), flatten(cpuState.velocity), 1e-8, "velocities after the steps");
+  requireClose(gpuState.pressure, cpuState.pressure, 1e-6, "pressures after the steps");
+  // Every phase of the step sequence ran on the GPU too.
+  REQUIRE(gpuTimer.phases().size() == cpuTimer.phases().size());
+}
+
+template <int D>
+void checkFindsTheFirstBadParticle() {
+  ParticleSet<D> ps = BackendPair<D>::makeParticles(0.01, 3);
+  std::vector<std::size_t> fluid;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (isFluid(ps.kind[i])) fluid.push_back(i);
+  const std::size_t nonFinite = fluid[fluid.size() / 2], outside = fluid[fluid.size() / 3];
+  BackendPair<D> b(comparisonSchemes(D, 0.01).front().settings);
+  const bench::Domain<D> domain = b.domain;
+  ps.velocity[nonFinite][0] = std::numeric_limits<double>::quiet_NaN();
+  ps.position[outside][D - 1] = domain.hi[D - 1] + 1.0;
+  b.cpu.setParticles(ps, domain.grid);
+  b.gpu.setParticles(ps, domain.grid);
+  const StateCheck c = b.cpu.check(domain.lo, domain.hi), g = b.gpu.check(domain.lo, domain.hi);
+  REQUIRE(c.firstNonFinite == static_cast<long>(nonFinite));
+  REQUIRE(g.firstNonFinite == static_cast<long>(nonFinite));
+  REQUIRE(c.firstOutside == static_cast<long>(outside));
+  REQUIRE(g.firstOutside == static_cast<long>(outside));
+}
+
+}  // namespace
+
+TEST_CASE("every 2D stage of the GPU backend matches the CPU backend, for each scheme", "[gpu][2D]") {
+  for (const Scheme& scheme : comparisonSchemes(2, 0.01)) compareStages<2>(scheme);
+}
+
+TEST_CASE("every 3D stage of the GPU backend matches the CPU backend, for each scheme", "[gpu][3D]") {
+  for (const Scheme& scheme : comparisonSchemes(3, 0.01)) compareStages<3>(scheme);
+}
+
+TEST_CASE("twenty 2D steps on the GPU end where twenty CPU steps end, for each scheme", "[gpu][2D][steps]") {
+  for (const Scheme& scheme : comparisonSchemes(2, 0.01)) compareSteps<2>(scheme, 20);
+}
+
+TEST_CASE("twenty 3D steps on the GPU end where twenty CPU steps end, for each scheme", "[gpu][3D][steps]") {
+  for (const Scheme& scheme : comparisonSchemes(3, 0.01)) compareSteps<3>(scheme, 20);
+}
+
+TEST_CASE("the GPU state check names the first non-finite and the first escaped particle, as the CPU's",
+          "[gpu][check]") {
+  checkFindsTheFirstBadParticle<2>();
+  checkFindsTheFirstBadParticle<3>();
+}
+
+TEST_CASE("the GPU backend holds device memory within its own estimate", "[gpu][memory]") {
+  BackendPair<3> b(comparisonSchemes(3, 0.01).front().settings);
+  PhaseTimer timer;
+  b.gpu.checkpoint();
+  runStep<3>(b.gpu, b.plan, dt, timer);
+  const std::size_t held = b.gpu.memoryBytes();
+  REQUIRE(held > b.particles.size() * 2 * sizeof(Vec<3>));
+  REQUIRE(held < 2 * b.gpu.estimatedBytes(b.particles.size()));
+}
