@@ -21,7 +21,7 @@ struct MethodParameters {
 
   LaplacianModel laplacian = LaplacianModel::HLlattice;
   double laplacianScale = 0.0;   // Laplacian = laplacianScale * sum weight(r) (phi_j - phi_i)
-  GradientModel gradient = GradientModel::antisymmetric;
+  GradientModel gradient = GradientModel::standard;
   double gradientScale = 0.0;    // d / n0 (small)
   SourceModel source = SourceModel::HSECS;
   double divergenceScale = 0.0;  // c in  div u = -c * Dn/Dt  (1/n0 published, d/sum(-w' r) lattice)

@@ -7,7 +7,7 @@
 //   numberDensityRadius  2.1;        // re/l0 for the number density, the HS source and the gradient (>= 1)
 //   laplacianRadius      3.1;        // re/l0 for the Laplacian (pressure matrix, viscosity) (>= 1)
 //   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
-//   gradient             antisymmetric;  // standard | CMPS | antisymmetric
+//   gradient             standard;   // standard | CMPS | antisymmetric (CMPS and antisymmetric: see ParticleOperators.hpp)
 //   laplacian            HL-lattice; // standard | HL | HL-lattice
 //   source               HS-ECS;     // PND | HS | HS-ECS
 //   sourceNormalisation  lattice;    // published (1/n0) | lattice (exact divergence on the lattice)
@@ -60,7 +60,7 @@ struct MethodSettings {
   double numberDensityRadius = 2.1;
   double laplacianRadius = 3.1;
   PressureModel pressure = PressureModel::implicit;
-  GradientModel gradient = GradientModel::antisymmetric;
+  GradientModel gradient = GradientModel::standard;
   LaplacianModel laplacian = LaplacianModel::HLlattice;
   SourceModel source = SourceModel::HSECS;
   SourceNormalisation sourceNormalisation = SourceNormalisation::lattice;

@@ -81,11 +81,13 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // <grad p>_i (section 2), over fluid and wall neighbours (dummies carry no pressure):
 //   standard       (d/n0) sum (p_j - p_hat_i) r_ij w / r^2                 (Koshizuka 1998)
 //   CMPS           (d/n0) sum [(p_i + p_j) - (p_hat_i + p_hat_j)] r_ij w / r^2  (Khayyer & Gotoh 2008)
-//   antisymmetric  (d/n0) sum (p_i + p_j) r_ij w / r^2
-// The antisymmetric form is ours: its pair terms are antisymmetric (momentum is conserved, like
-// CMPS), and since sum r_ij w / r^2 = 0 on a regular lattice it equals sum (p_j - p_i) r_ij w / r^2
-// there, which is exact for a linear pressure (published CMPS gives zero for hydrostatic pressure on
-// a lattice). With p >= 0 every pair term is repulsive, which is what keeps the standard form stable.
+//   antisymmetric  (d/n0) sum (p_i + p_j) r_ij w / r^2, dummies taking p_j = p_i
+// The antisymmetric form is ours: its pair terms are antisymmetric (momentum is conserved between
+// moving particles, like CMPS), and since sum r_ij w / r^2 = 0 on a regular lattice it equals
+// sum (p_j - p_i) r_ij w / r^2 there, which is exact for a linear pressure (published CMPS gives zero
+// for hydrostatic pressure on a lattice). That identity needs the whole lattice around i, so near a
+// wall the dummies take part with a zero-gradient pressure p_j = p_i (without them the 2 p_i sum of
+// the missing dummies pushes the fluid into the wall). With p >= 0 every pair term is repulsive.
 template <int D>
 MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, const double* pHat,
                                       const ParticleKind* kind, NeighbourList nb, const MethodParameters<D>& p) {
@@ -93,7 +95,8 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
   const double re2 = p.small.re * p.small.re;
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
-    if (!carriesPressure(kind[j])) continue;
+    const bool dummy = !carriesPressure(kind[j]);
+    if (dummy && p.gradient != GradientModel::antisymmetric) continue;
     const Vec<D> rij = x[j] - x[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
@@ -101,7 +104,7 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
     switch (p.gradient) {
       case GradientModel::standard: bracket = pr[j] - pHat[i]; break;
       case GradientModel::CMPS: bracket = (pr[i] + pr[j]) - (pHat[i] + pHat[j]); break;
-      case GradientModel::antisymmetric: bracket = pr[i] + pr[j]; break;
+      case GradientModel::antisymmetric: bracket = pr[i] + (dummy ? pr[i] : pr[j]); break;
     }
     grad += (bracket * p.small.w(sqrt(r2)) / r2) * rij;
   }

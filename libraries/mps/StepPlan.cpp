@@ -1,6 +1,7 @@
 #include "mps/StepPlan.hpp"
 
 #include <iomanip>
+#include <sstream>
 
 namespace mps {
 
@@ -13,7 +14,9 @@ StepPlan makeStepPlan(const MethodSettings& s, std::size_t walls, std::size_t du
   plan.walls = walls > 0;
   plan.dummies = dummies > 0;
   plan.implicitPressure = s.pressure == PressureModel::implicit;
-  plan.viscosity = line("viscosity", s.nu > 0.0, s.nu > 0.0 ? "nu = " + std::to_string(s.nu) : "nu = 0");
+  std::ostringstream nu;
+  nu << "nu = " << s.nu << " m^2/s";
+  plan.viscosity = line("viscosity", s.nu > 0.0, nu.str());
   plan.startOfStepRates = line("start-of-step number density and rate (ECS)",
                                plan.implicitPressure && s.source == SourceModel::HSECS,
                                plan.implicitPressure && s.source == SourceModel::HSECS ? "source HS-ECS"
@@ -28,9 +31,10 @@ StepPlan makeStepPlan(const MethodSettings& s, std::size_t walls, std::size_t du
        plan.implicitPressure ? "pressure implicit" : "pressure weaklyCompressible");
   line("equation of state", !plan.implicitPressure,
        plan.implicitPressure ? "pressure implicit" : "pressure weaklyCompressible");
+  std::ostringstream kappa;
+  kappa << "kappa = " << s.compressibilityCoefficient << " 1/Pa";
   line("compressibility diagonal", plan.implicitPressure && s.compressibility != CompressibilityModel::none,
-       s.compressibility == CompressibilityModel::none ? "compressibility none"
-                                                        : "kappa = " + std::to_string(s.compressibilityCoefficient));
+       s.compressibility == CompressibilityModel::none ? "compressibility none" : kappa.str());
   plan.clampNegativePressure = line("negative-pressure clamp", s.clampNegativePressure,
                                     s.clampNegativePressure ? "negativePressure clamp" : "negativePressure keep");
   line("wall particles", plan.walls, std::to_string(walls) + " wall particles");
