@@ -4,7 +4,8 @@
 #
 #   run-gpu-round.sh OUTDIR [PREFIX]     PREFIX: where bin/gpuTests and bin/mpsBench are installed
 #                                        (default: the prefix this script is installed in)
-#   MPS_BENCH_ARGS="-steps 20 -series paper"   extra mpsBench options (default: its defaults)
+#   MPS_BENCH_ARGS="-steps 20 -series paper"   mpsBench options (default: -cpuBudget 60, so that a
+#                                              round fits a 10-minute device command)
 set -u
 out=${1:?usage: run-gpu-round.sh OUTDIR [PREFIX]}
 prefix=${2:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -24,7 +25,7 @@ testsSeconds=$(( $(date +%s) - start ))
 
 start=$(date +%s)
 # shellcheck disable=SC2086
-"$prefix/bin/mpsBench" -out "$out/bench.txt" ${MPS_BENCH_ARGS:-} > "$out/mpsBench.log" 2>&1
+"$prefix/bin/mpsBench" -out "$out/bench.txt" ${MPS_BENCH_ARGS:--cpuBudget 60} > "$out/mpsBench.log" 2>&1
 benchRc=$?
 benchSeconds=$(( $(date +%s) - start ))
 
