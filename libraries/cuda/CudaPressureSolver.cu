@@ -210,8 +210,8 @@ LinearSolveReport CudaPressureSolver::solve() {
     if (bytes > spmvBuffer_.size()) spmvBuffer_.resize(bytes);
     MPS_CUSPARSE_CHECK(cusparseSpMV(handle_, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, vx, &beta, vy,
                                     CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG1, spmvBuffer_.data()));
-    cusparseDestroyDnVec(vx);
-    cusparseDestroyDnVec(vy);
+    MPS_CUSPARSE_CHECK(cusparseDestroyDnVec(vx));
+    MPS_CUSPARSE_CHECK(cusparseDestroyDnVec(vy));
   };
   auto residualNorm2 = [&] {  // |b - A x|^2 into residual_
     copyOnDevice(residual_.data(), rhs_.data(), n * sizeof(double));
