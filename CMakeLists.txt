@@ -49,6 +49,8 @@ include(GNUInstallDirs)
 add_subdirectory(libraries)
 add_subdirectory(applications)
 
+add_subdirectory(bench)
+
 if(MPS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

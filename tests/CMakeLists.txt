@@ -18,6 +18,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(tutorials)
+add_subdirectory(validation)
 if(TARGET mpsCuda)
   add_subdirectory(gpu)
 endif()

@@ -19,11 +19,11 @@ struct MethodParameters {
   LatticeConstants largeLattice;
   double searchRadius = 0.0;  // the largest radius: the neighbour list holds pairs closer than this
 
-  LaplacianModel laplacian = LaplacianModel::HLlattice;
+  LaplacianModel laplacian = LaplacianModel::standard;
   double laplacianScale = 0.0;   // Laplacian = laplacianScale * sum weight(r) (phi_j - phi_i)
   GradientModel gradient = GradientModel::standard;
   double gradientScale = 0.0;    // d / n0 (small)
-  SourceModel source = SourceModel::HSECS;
+  SourceModel source = SourceModel::PND;
   double divergenceScale = 0.0;  // c in  div u = -c * Dn/Dt  (1/n0 published, d/sum(-w' r) lattice)
   double relaxation = 0.2;
   double compressibility = 0.0;  // kappa [1/Pa]; 0 = none

@@ -2,14 +2,17 @@
 // The method as chosen by a case: system/mpsSchemes, system/mpsSolution (p), constant/transportProperties
 // and constant/g, read once, checked before any work starts.
 //
-// system/mpsSchemes (every entry optional; defaults shown):
+// system/mpsSchemes (every entry optional; defaults shown). The defaults are the variant that passes
+// the hydrostatic validation (docs/STATUS.md): the paper's CMPS gradient gives no force for
+// hydrostatic pressure on the lattice (the column sinks into the floor), and the HS/HS-ECS sources
+// have no restoring term at rest, so the still tank drifts (bottom pressure 36 % low after 0.5 s).
 //   kernel               rational;   // gaussian cubicSpline quartic piecewiseQuadratic rational monaghanSpline
 //   numberDensityRadius  2.1;        // re/l0 for the number density, the HS source and the gradient (>= 1)
 //   laplacianRadius      3.1;        // re/l0 for the Laplacian (pressure matrix, viscosity) (>= 1)
 //   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
 //   gradient             standard;   // standard | CMPS | antisymmetric (CMPS and antisymmetric: see ParticleOperators.hpp)
-//   laplacian            HL-lattice; // standard | HL | HL-lattice
-//   source               HS-ECS;     // PND | HS | HS-ECS
+//   laplacian            standard;   // standard | HL | HL-lattice
+//   source               PND;        // PND | HS | HS-ECS
 //   sourceNormalisation  lattice;    // published (1/n0) | lattice (exact divergence on the lattice)
 //   relaxation           0.2;        // gamma of the PND source, in (0, 1]
 //   compressibility      diagonal;   // none | diagonal | compressible (paper eq. 20)
@@ -61,8 +64,8 @@ struct MethodSettings {
   double laplacianRadius = 3.1;
   PressureModel pressure = PressureModel::implicit;
   GradientModel gradient = GradientModel::standard;
-  LaplacianModel laplacian = LaplacianModel::HLlattice;
-  SourceModel source = SourceModel::HSECS;
+  LaplacianModel laplacian = LaplacianModel::standard;
+  SourceModel source = SourceModel::PND;
   SourceNormalisation sourceNormalisation = SourceNormalisation::lattice;
   double relaxation = 0.2;
   CompressibilityModel compressibility = CompressibilityModel::diagonal;

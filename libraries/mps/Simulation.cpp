@@ -152,6 +152,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
     const UniformTime ut = readUniformTime(start.path);
     t = ut.value;
     index = ut.index;
+    dt = ut.deltaT;  // the step that led here: the adjustable step grows from it, as without a restart
   }
 
   log << "Method: " << describe(settings) << "\n";

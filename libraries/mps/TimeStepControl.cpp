@@ -33,8 +33,11 @@ double TimeStepControl::nextDeltaT(double t, double maxSpeed, double previousDel
         dt = 0.5 * remaining;  // two equal steps rather than a long one and a sliver
     }
   }
+  // Shorten the last step only when it would really overshoot endTime; a step that lands within
+  // rounding of it is kept as it is (advance() snaps the time), so that a run stopped at endTime
+  // and restarted takes the same steps as one that ran on.
   const double toEnd = control_.endTime - t;
-  if (dt > toEnd - snapTolerance()) dt = toEnd;
+  if (dt > toEnd + snapTolerance()) dt = toEnd;
   return dt;
 }
 

@@ -1,0 +1,55 @@
+#pragma once
+// Test helper: a tutorial copied to a scratch folder, with controlDict entries overridden, its
+// particles made and the CPU solver run on it.
+#include "core/Dictionary.hpp"
+#include "cpu/CpuBackend.hpp"
+#include "mps/Simulation.hpp"
+#include "particles/BlockParticlesCase.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace mps::test {
+
+inline std::filesystem::path scratchCopy(const std::string& tutorial, const std::string& tag) {
+  const std::filesystem::path dst = std::filesystem::temp_directory_path() / ("mpsValidation-" + tag);
+  std::filesystem::remove_all(dst);
+  std::filesystem::create_directories(dst);
+  const std::filesystem::path src = std::filesystem::path(MPS_SOURCE_DIR) / "tutorials" / tutorial;
+  for (const char* sub : {"system", "constant", "data"})
+    if (std::filesystem::exists(src / sub))
+      std::filesystem::copy(src / sub, dst / sub, std::filesystem::copy_options::recursive);
+  return dst;
+}
+
+// Replaces `key value;` lines of a dictionary file.
+inline void setEntries(const std::filesystem::path& file, const std::map<std::string, std::string>& entries) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  for (const auto& [key, value] : entries) {
+    const std::regex line("(^|\n)" + key + "[ \t]+[^;\n]*;");
+    if (std::regex_search(s, line))
+      s = std::regex_replace(s, line, "$1" + key + " " + value + ";");
+    else
+      s += "\n" + key + " " + value + ";\n";
+  }
+  std::ofstream(file) << s;
+}
+
+template <int D>
+RunSummary runOnCpu(const std::filesystem::path& caseDir) {
+  std::ostringstream log;
+  runBlockParticles(caseDir, log);
+  const BackendFactory<D> cpu = [](const MethodParameters<D>& p, const StepPlan& plan, const LinearSolverSettings& s) {
+    return std::unique_ptr<Backend<D>>(new cpu::CpuBackend<D>(p, plan, s));
+  };
+  return runSimulation<D>(caseDir, cpu, log);
+}
+
+}  // namespace mps::test
