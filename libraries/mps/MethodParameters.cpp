@@ -32,6 +32,7 @@ MethodParameters<D> makeMethodParameters(const MethodSettings& s) {
                           ? 1.0 / p.smallLattice.n0
                           : D / p.smallLattice.sumMinusDwR;
   p.relaxation = s.relaxation;
+  p.mixedWeight = s.mixedWeight;
   p.compressibility = s.compressibility == CompressibilityModel::none ? 0.0 : s.compressibilityCoefficient;
   p.compressibleSource = s.compressibility == CompressibilityModel::compressible;
   p.beta = s.beta;

@@ -26,6 +26,7 @@ struct MethodParameters {
   SourceModel source = SourceModel::PND;
   double divergenceScale = 0.0;  // c in  div u = -c * Dn/Dt  (1/n0 published, d/sum(-w' r) lattice)
   double relaxation = 0.2;
+  double mixedWeight = 0.05;  // HS-PND source
   double compressibility = 0.0;  // kappa [1/Pa]; 0 = none
   bool compressibleSource = false;  // + kappa p^k / dt^2 on the right-hand side (paper eq. 20)
   double beta = 0.97;

@@ -18,7 +18,8 @@ const NamedChoice<LaplacianModel> laplacianChoice({{"standard", LaplacianModel::
                                                    {"HL-lattice", LaplacianModel::HLlattice}});
 const NamedChoice<SourceModel> sourceChoice({{"PND", SourceModel::PND},
                                              {"HS", SourceModel::HS},
-                                             {"HS-ECS", SourceModel::HSECS}});
+                                             {"HS-ECS", SourceModel::HSECS},
+                                             {"HS-PND", SourceModel::mixed}});
 const NamedChoice<SourceNormalisation> normalisationChoice({{"published", SourceNormalisation::published},
                                                             {"lattice", SourceNormalisation::lattice}});
 const NamedChoice<CompressibilityModel> compressibilityChoice({{"none", CompressibilityModel::none},
@@ -48,7 +49,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   MethodSettings s;
   s.dimension = dimension;
   schemes.warnUnknown({"kernel", "numberDensityRadius", "laplacianRadius", "pressure", "gradient", "laplacian",
-                       "source", "sourceNormalisation", "relaxation", "compressibility",
+                       "source", "sourceNormalisation", "relaxation", "mixedWeight", "compressibility",
                        "compressibilityCoefficient", "freeSurface", "collision", "negativePressure",
                        "weaklyCompressible", "spacing", "dimension", "domain"},
                       log);
@@ -66,6 +67,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   s.source = sourceChoice.read(schemes, "source", s.source);
   s.sourceNormalisation = normalisationChoice.read(schemes, "sourceNormalisation", s.sourceNormalisation);
   s.relaxation = checkedNumber(schemes, "relaxation", 0.2, [](double v) { return v > 0.0 && v <= 1.0; }, "in (0, 1]");
+  s.mixedWeight = checkedNumber(schemes, "mixedWeight", 0.05, [](double v) { return v > 0.0 && v < 1.0; }, "in (0, 1)");
   s.compressibility = compressibilityChoice.read(schemes, "compressibility", s.compressibility);
   s.compressibilityCoefficient = checkedNumber(schemes, "compressibilityCoefficient", 0.45e-9,
                                                [](double v) { return v >= 0.0; }, ">= 0 [1/Pa]");

@@ -12,7 +12,8 @@
 //   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
 //   gradient             standard;   // standard | CMPS | antisymmetric (CMPS and antisymmetric: see ParticleOperators.hpp)
 //   laplacian            standard;   // standard | HL | HL-lattice
-//   source               PND;        // PND | HS | HS-ECS
+//   source               PND;        // PND | HS | HS-ECS | HS-PND (mixed: (1-w) HS + w PND)
+//   mixedWeight          0.05;       // w of the HS-PND source, in (0, 1)
 //   sourceNormalisation  lattice;    // published (1/n0) | lattice (exact divergence on the lattice)
 //   relaxation           0.2;        // gamma of the PND source, in (0, 1]
 //   compressibility      diagonal;   // none | diagonal | compressible (paper eq. 20)
@@ -41,7 +42,7 @@ namespace mps {
 enum class PressureModel { implicit, weaklyCompressible };
 enum class GradientModel { standard, CMPS, antisymmetric };
 enum class LaplacianModel { standard, HL, HLlattice };
-enum class SourceModel { PND, HS, HSECS };
+enum class SourceModel { PND, HS, HSECS, mixed };
 enum class SourceNormalisation { published, lattice };
 enum class CompressibilityModel { none, diagonal, compressible };
 enum class CollisionModel { none, Lee2011 };
@@ -68,6 +69,7 @@ struct MethodSettings {
   SourceModel source = SourceModel::PND;
   SourceNormalisation sourceNormalisation = SourceNormalisation::lattice;
   double relaxation = 0.2;
+  double mixedWeight = 0.05;
   CompressibilityModel compressibility = CompressibilityModel::diagonal;
   double compressibilityCoefficient = 0.45e-9;
   double beta = 0.97;

@@ -151,6 +151,12 @@ MPS_HD inline double pressureSource(double nStar, double dndtStar, double nPrev,
       s = p.divergenceScale * dndtStar / dt + (fabs(alpha) * beta + fabs(beta) * alpha) / (dt * dt);
       break;
     }
+    case SourceModel::mixed:
+      // Mixed source (mps-equations.md section 4d, Tanaka & Masunaga): the HS divergence term keeps the
+      // pressure smooth, a small PND term restores the density that HS alone lets drift at rest.
+      // Unlike 4d it uses n* (as the PND source does), so that it needs no start-of-step stage.
+      s = (1.0 - p.mixedWeight) * p.divergenceScale * dndtStar / dt + p.mixedWeight * (nStar - n0) / (n0 * dt * dt);
+      break;
   }
   if (p.compressibleSource) s += p.compressibility * pPrev / (dt * dt);
   return s;

@@ -96,7 +96,7 @@ TEST_CASE("the PCG pressure solve matches a dense solve of the same system", "[b
     s.linearSolver.tolerance = 1e-12;
     Run r = makeRun(s, ps);
     r.backend->buildNeighbours();
-    r.backend->startOfStepRates();
+    if (r.plan.startOfStepRates) r.backend->startOfStepRates();
     r.backend->predict(1e-3);
     r.backend->buildNeighbours();
     r.backend->numberDensityAndSurface();
@@ -139,6 +139,7 @@ TEST_CASE("every method variant marches a dam break for a few steps without NaN"
        }},
       {"antisymmetric gradient", [](MethodSettings& s) { s.gradient = GradientModel::antisymmetric; }},
       {"HS", [](MethodSettings& s) { s.source = SourceModel::HS; }},
+      {"HS-PND mixed", [](MethodSettings& s) { s.source = SourceModel::mixed; }},
       {"compressible, collision, neighbour-count rule", [](MethodSettings& s) {
          s.compressibility = CompressibilityModel::compressible;
          s.collision = CollisionModel::Lee2011;

@@ -72,7 +72,7 @@ void checkLaplacianOfQuadratic() {
 
 template <int D>
 void checkSourceSignUnderCompression() {
-  for (SourceModel model : {SourceModel::PND, SourceModel::HS, SourceModel::HSECS}) {
+  for (SourceModel model : {SourceModel::PND, SourceModel::HS, SourceModel::HSECS, SourceModel::mixed}) {
     for (SourceNormalisation norm : {SourceNormalisation::published, SourceNormalisation::lattice}) {
       MethodSettings s = defaultSettings(D);
       s.source = model;
