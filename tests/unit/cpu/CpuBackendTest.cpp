@@ -94,6 +94,9 @@ TEST_CASE("the PCG pressure solve matches a dense solve of the same system", "[b
     MethodSettings s = test::defaultSettings(2);
     s.linearSolver.preconditioner = pre;
     s.linearSolver.tolerance = 1e-12;
+    // HS: the first step's divergence at the floor already loads the column (a PND source needs the
+    // fluid to compress first, so its first pressures are near zero).
+    s.source = SourceModel::HS;
     Run r = makeRun(s, ps);
     r.backend->buildNeighbours();
     if (r.plan.startOfStepRates) r.backend->startOfStepRates();
