@@ -10,3 +10,7 @@ foreach(case IN LISTS stabilityCases)
   set_tests_properties(stability.${case} PROPERTIES LABELS stability TIMEOUT 300
                        ENVIRONMENT_MODIFICATION "PATH=path_list_prepend:${PROJECT_BINARY_DIR}/bin;OMP_NUM_THREADS=set:1")
 endforeach()
+
+# The suite's own judging, on hand-made time folders and stand-ins for the tools (no solver run).
+add_test(NAME stability.selfTest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfTest)
+set_tests_properties(stability.selfTest PROPERTIES LABELS stability)
