@@ -230,9 +230,9 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
       failure = "fluid particle " + std::to_string(particles.id[state.firstOutside]) +
                 " left the domain (set `domain` in system/mpsSchemes if the case needs a larger one)";
     if (failure.empty() && state.kineticEnergy > energyLimit)
-      failure = "the kinetic energy " + std::to_string(state.kineticEnergy) +
-                " (per unit mass) exceeds twice the energy available at the start: the run is unstable "
-                "(reduce deltaT or maxCo)";
+      failure = "the kinetic energy of the fluid (sum of |u|^2/2 over its particles: " +
+                std::to_string(state.kineticEnergy) + " m^2/s^2) exceeds " + std::to_string(energyLimit) +
+                ", twice the energy available at the start: the run is unstable (reduce deltaT or maxCo)";
     if (!failure.empty()) {
       backend->rollback();
       writeTime(t, index, dt);

@@ -30,3 +30,8 @@ foreach(entry IN LISTS cases)
   set_tests_properties(tutorials.${case}.smokeRun PROPERTIES LABELS tutorial FIXTURES_REQUIRED tutorialRuns
                        SKIP_RETURN_CODE 77)
 endforeach()
+
+# The solver's answers to bad input (device, dictionary, field files), end to end.
+add_test(NAME solver.badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBadInput.sh ${tutorials}/hydrostatic2D
+                                      ${CMAKE_CURRENT_BINARY_DIR}/badInput)
+set_tests_properties(solver.badInput PROPERTIES LABELS tutorial ENVIRONMENT_MODIFICATION "${toolsOnPath}")
