@@ -80,6 +80,35 @@ std::pair<Vec<D>, Vec<D>> domainBox(const std::filesystem::path& caseDir, const 
   return {lo, hi};
 }
 
+// The box fluid must stay in: the bounding box of the inner wall layer (wall particles) on every side the
+// start fluid lies within, except the side gravity points away from (an open top may splash), and
+// the domain elsewhere. Fluid outside it has passed through a wall: caught in the step it happens,
+// so the last good time written is still sane.
+template <int D>
+std::pair<Vec<D>, Vec<D>> containmentBox(const ParticleSet<D>& ps, const Vec<D>& g, const Vec<D>& domainMin,
+                                         const Vec<D>& domainMax) {
+  Vec<D> wallLo = domainMax, wallHi = domainMin, fluidLo = domainMax, fluidHi = domainMin;
+  bool walls = false;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (isDummy(ps.kind[i])) continue;
+    const bool fluid = isFluid(ps.kind[i]);
+    walls = walls || !fluid;
+    Vec<D>& lo = fluid ? fluidLo : wallLo;
+    Vec<D>& hi = fluid ? fluidHi : wallHi;
+    for (int k = 0; k < D; ++k) {
+      lo[k] = std::min(lo[k], ps.position[i][k]);
+      hi[k] = std::max(hi[k], ps.position[i][k]);
+    }
+  }
+  Vec<D> lo = domainMin, hi = domainMax;
+  if (!walls) return {lo, hi};
+  for (int k = 0; k < D; ++k) {
+    if (g[k] <= 0.0 && wallLo[k] < fluidLo[k]) lo[k] = wallLo[k];
+    if (g[k] >= 0.0 && wallHi[k] > fluidHi[k]) hi[k] = wallHi[k];
+  }
+  return {lo, hi};
+}
+
 template <int D>
 GridGeometry<D> gridFor(const Vec<D>& lo, const Vec<D>& hi, double cellSize) {
   GridGeometry<D> g;
@@ -165,6 +194,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
 
   const auto [boxMin, boxMax] = domainBox<D>(caseDir, particles, settings.spacing);
   const GridGeometry<D> grid = gridFor<D>(boxMin, boxMax, parameters.searchRadius);
+  const auto [fluidMin, fluidMax] = containmentBox<D>(particles, parameters.g, boxMin, boxMax);
   std::unique_ptr<Backend<D>> backend = makeBackend(parameters, plan, settings.linearSolver);
   log << "Backend: " << backend->name() << "\n";
   log << "Starting time loop from Time = " << start.name << "\n" << std::endl;
@@ -222,13 +252,14 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
         failure = "the pressure solver did not converge within maxIter " + std::to_string(settings.linearSolver.maxIter) +
                   " two steps in a row (final residual " + std::to_string(solve.finalResidual) + ")";
     }
-    const StateCheck state = backend->check(boxMin, boxMax);
+    const StateCheck state = backend->check(fluidMin, fluidMax);
     if (failure.empty() && state.firstNonFinite >= 0)
       failure = "particle " + std::to_string(particles.id[state.firstNonFinite]) +
                 " has a non-finite position, velocity or pressure";
     if (failure.empty() && state.firstOutside >= 0)
       failure = "fluid particle " + std::to_string(particles.id[state.firstOutside]) +
-                " left the domain (set `domain` in system/mpsSchemes if the case needs a larger one)";
+                " left the domain or passed through a wall (it is outside the inner wall layer's bounding box, or the domain: "
+                "set `domain` in system/mpsSchemes if the case needs a larger one)";
     if (failure.empty() && state.kineticEnergy > energyLimit)
       failure = "the kinetic energy of the fluid (sum of |u|^2/2 over its particles: " +
                 std::to_string(state.kineticEnergy) + " m^2/s^2) exceeds " + std::to_string(energyLimit) +
