@@ -170,12 +170,12 @@ void CpuBackend<D>::assemblePressureEquation(double dt) {
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r) {
     const int i = rowOf[r];
-    fillPressureRow<D>(i, x_.data(), kind_.data(), equation_.data(), nb, parameters_, dt, cols + outer[r],
-                       values + outer[r]);
+    const double known = fillPressureRow<D>(i, x_.data(), kind_.data(), equation_.data(), nb, parameters_, dt,
+                                            cols + outer[r], values + outer[r]);
     const double dndt = rates ? numberDensityRate<D>(i, x_.data(), u_.data(), nb, parameters_.small) : 0.0;
     const double nPrev = plan_.startOfStepRates ? nPrev_[i] : 0.0;
     const double dndtPrev = plan_.startOfStepRates ? dndtPrev_[i] : 0.0;
-    rhs_[r] = pressureSource<D>(n_[i], dndt, nPrev, dndtPrev, p_[i], dt, parameters_);
+    rhs_[r] = pressureSource<D>(n_[i], dndt, nPrev, dndtPrev, p_[i], dt, parameters_) + known;
     solution_[r] = p_[i];  // warm start
   }
 }

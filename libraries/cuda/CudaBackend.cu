@@ -151,12 +151,12 @@ __global__ void fillRowKernel(int rows, const int* rowOf, const Vec<D>* x, const
   const int r = particleIndex();
   if (r >= rows) return;
   const int i = rowOf[r];
-  fillPressureRow<D>(i, x, kind, equation, nb, p, dt, columns + offsets[r], values + offsets[r]);
+  const double known = fillPressureRow<D>(i, x, kind, equation, nb, p, dt, columns + offsets[r], values + offsets[r]);
   // HS and ECS read the predicted velocity u*, which is the current u at this point of the step.
   const double dndt = p.source != SourceModel::PND ? numberDensityRate<D>(i, x, u, nb, p.small) : 0.0;
   const double nPrev = sources.nPrev ? sources.nPrev[i] : 0.0;
   const double dndtPrev = sources.dndtPrev ? sources.dndtPrev[i] : 0.0;
-  rhs[r] = pressureSource<D>(sources.density[i], dndt, nPrev, dndtPrev, sources.pressure[i], dt, p);
+  rhs[r] = pressureSource<D>(sources.density[i], dndt, nPrev, dndtPrev, sources.pressure[i], dt, p) + known;
   solution[r] = sources.pressure[i];  // warm start
 }
 

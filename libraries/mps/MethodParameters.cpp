@@ -42,6 +42,7 @@ MethodParameters<D> makeMethodParameters(const MethodSettings& s) {
   p.collisionDistance = s.collisionDistance * s.spacing;
   p.restitution = s.restitution;
   p.clampNegativePressure = s.clampNegativePressure;
+  p.hydrostaticDummies = s.hydrostaticDummies;
   p.weaklyCompressible = s.pressure == PressureModel::weaklyCompressible;
   p.soundSpeed = s.soundSpeed;
   p.eosExponent = s.eosExponent;

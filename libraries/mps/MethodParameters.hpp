@@ -36,6 +36,7 @@ struct MethodParameters {
   double collisionDistance = 0.0;  // [m]
   double restitution = 0.2;
   bool clampNegativePressure = true;
+  bool hydrostaticDummies = false;  // dummies take p_j = p_i + rho g.r_ij in the PPE and the gradient
   bool weaklyCompressible = false;
   double soundSpeed = 20.0;
   double eosExponent = 7.0;

@@ -50,7 +50,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   s.dimension = dimension;
   schemes.warnUnknown({"kernel", "numberDensityRadius", "laplacianRadius", "pressure", "gradient", "laplacian",
                        "source", "sourceNormalisation", "relaxation", "mixedWeight", "compressibility",
-                       "compressibilityCoefficient", "freeSurface", "collision", "negativePressure",
+                       "compressibilityCoefficient", "freeSurface", "collision", "negativePressure", "dummyPressure",
                        "weaklyCompressible", "spacing", "dimension", "domain"},
                       log);
   s.spacing = schemes.found("spacing") ? schemes.get<double>("spacing") : spacing;
@@ -89,6 +89,8 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   s.restitution = checkedNumber(collision, "restitution", 0.2, [](double v) { return v >= 0.0 && v <= 1.0; },
                                 "in [0, 1]");
   s.clampNegativePressure = schemes.getWordOrDefault("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
+  s.hydrostaticDummies =
+      schemes.getWordOrDefault("dummyPressure", {"hydrostatic", "none"}, "none") == "hydrostatic";
 
   const Dictionary wc = schemes.subDictOrEmpty("weaklyCompressible");
   wc.warnUnknown({"soundSpeed", "exponent"}, log);

@@ -21,6 +21,8 @@
 //   freeSurface { beta 0.97; neighbourCountRule off; neighbourCountRatio 0.85; }
 //   collision { model none; distance 0.5; restitution 0.2; }   // model none | Lee2011
 //   negativePressure     clamp;      // clamp | keep
+//   dummyPressure        none;       // none (dummies left out) | hydrostatic (p_i + rho g.r_ij, [PM]):
+//                                    // right wall-layer pressure, but no better in the 0.5 s tank yet
 //   weaklyCompressible { soundSpeed 20; exponent 7; }           // pressure weaklyCompressible only
 //   spacing              <l0>;       // optional: else system/blockParticlesDict's spacing
 //   dimension            2;          // optional: else system/blockParticlesDict's dimension
@@ -79,6 +81,7 @@ struct MethodSettings {
   double collisionDistance = 0.5;
   double restitution = 0.2;
   bool clampNegativePressure = true;
+  bool hydrostaticDummies = false;
   double soundSpeed = 20.0;
   double eosExponent = 7.0;
   // transportProperties and g

@@ -78,16 +78,17 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
   return pmin;
 }
 
-// <grad p>_i (section 2), over fluid and wall neighbours (dummies carry no pressure):
+// <grad p>_i (section 2), over fluid and wall neighbours, and dummies with the hydrostatic pressure
+// p_i + rho g.r_ij when hydrostaticDummies is on (else they are left out):
 //   standard       (d/n0) sum (p_j - p_hat_i) r_ij w / r^2                 (Koshizuka 1998)
 //   CMPS           (d/n0) sum [(p_i + p_j) - (p_hat_i + p_hat_j)] r_ij w / r^2  (Khayyer & Gotoh 2008)
-//   antisymmetric  (d/n0) sum (p_i + p_j) r_ij w / r^2, dummies taking p_j = p_i
+//   antisymmetric  (d/n0) sum (p_i + p_j) r_ij w / r^2
 // The antisymmetric form is ours: its pair terms are antisymmetric (momentum is conserved between
 // moving particles, like CMPS), and since sum r_ij w / r^2 = 0 on a regular lattice it equals
 // sum (p_j - p_i) r_ij w / r^2 there, which is exact for a linear pressure (published CMPS gives zero
 // for hydrostatic pressure on a lattice). That identity needs the whole lattice around i, so near a
-// wall the dummies take part with a zero-gradient pressure p_j = p_i (without them the 2 p_i sum of
-// the missing dummies pushes the fluid into the wall). With p >= 0 every pair term is repulsive.
+// wall the dummies always take part (without them the 2 p_i sum of the missing dummies pushes the
+// fluid into the wall). With p >= 0 every pair term is repulsive.
 template <int D>
 MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, const double* pHat,
                                       const ParticleKind* kind, NeighbourList nb, const MethodParameters<D>& p) {
@@ -96,15 +97,18 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
     const bool dummy = !carriesPressure(kind[j]);
-    if (dummy && p.gradient != GradientModel::antisymmetric) continue;
+    if (dummy && !p.hydrostaticDummies && p.gradient != GradientModel::antisymmetric) continue;
     const Vec<D> rij = x[j] - x[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
+    // A dummy takes the hydrostatic pressure p_i + rho g.r_ij (or, without it, p_i in the
+    // antisymmetric form), and is its own minimum.
+    const double pj = !dummy ? pr[j] : (p.hydrostaticDummies ? pr[i] + p.rho * dot(p.g, rij) : pr[i]);
     double bracket = 0.0;
     switch (p.gradient) {
-      case GradientModel::standard: bracket = pr[j] - pHat[i]; break;
-      case GradientModel::CMPS: bracket = (pr[i] + pr[j]) - (pHat[i] + pHat[j]); break;
-      case GradientModel::antisymmetric: bracket = pr[i] + (dummy ? pr[i] : pr[j]); break;
+      case GradientModel::standard: bracket = pj - pHat[i]; break;
+      case GradientModel::CMPS: bracket = (pr[i] + pj) - (pHat[i] + (dummy ? pj : pHat[j])); break;
+      case GradientModel::antisymmetric: bracket = pr[i] + pj; break;
     }
     grad += (bracket * p.small.w(sqrt(r2)) / r2) * rij;
   }

@@ -143,10 +143,11 @@ TEST_CASE("every method variant marches a dam break for a few steps without NaN"
       {"antisymmetric gradient", [](MethodSettings& s) { s.gradient = GradientModel::antisymmetric; }},
       {"HS", [](MethodSettings& s) { s.source = SourceModel::HS; }},
       {"HS-PND mixed", [](MethodSettings& s) { s.source = SourceModel::mixed; }},
-      {"compressible, collision, neighbour-count rule", [](MethodSettings& s) {
+      {"compressible, collision, neighbour-count rule, hydrostatic dummies", [](MethodSettings& s) {
          s.compressibility = CompressibilityModel::compressible;
          s.collision = CollisionModel::Lee2011;
          s.neighbourCountRule = true;
+         s.hydrostaticDummies = true;
        }},
       {"weakly compressible", [](MethodSettings& s) { s.pressure = PressureModel::weaklyCompressible; }},
       {"BiCGStab, no viscosity, keep negative pressure", [](MethodSettings& s) {
