@@ -4,6 +4,7 @@
 #include "LatticeBlock.hpp"
 #include "core/Dictionary.hpp"
 #include "cpu/CpuBackend.hpp"
+#include "mps/StepSequence.hpp"
 #include "particles/BlockParticles.hpp"
 
 #include <Eigen/Dense>
@@ -49,21 +50,10 @@ Run makeRun(const MethodSettings& s, const ParticleSet<2>& ps) {
   return r;
 }
 
-// One full step as Simulation runs it.
+// One full step, through the solver's own step sequence.
 void step(Run& r, double dt) {
-  if (r.plan.startOfStepNeighbours) r.backend->buildNeighbours();
-  if (r.plan.startOfStepRates) r.backend->startOfStepRates();
-  r.backend->predict(dt);
-  r.backend->buildNeighbours();
-  if (r.plan.collision) r.backend->collide(dt);
-  r.backend->numberDensityAndSurface();
-  if (r.plan.implicitPressure) {
-    r.backend->assemblePressureEquation(dt);
-    r.backend->solvePressure();
-  } else {
-    r.backend->equationOfState();
-  }
-  r.backend->correct(dt);
+  PhaseTimer timer;
+  runStep<2>(*r.backend, r.plan, dt, timer);
 }
 
 }  // namespace
