@@ -111,13 +111,14 @@ Row runOnce(const Case& c, const ParticleSet<D>& particles, Backend<D>& backend,
   PhaseTimer warmUp, timer;
   backend.checkpoint();
   runStep<D>(backend, plan, dt, warmUp);  // first step: allocations, not timed
-  backend.check(domain.lo, domain.hi);
+  const Containment<D> containment = Containment<D>::box(domain.lo, domain.hi);
+  backend.check(containment);
   long iterations = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     backend.checkpoint();
     iterations += runStep<D>(backend, plan, dt, timer).solve.iterations;
-    const StateCheck state = backend.check(domain.lo, domain.hi);
+    const StateCheck state = backend.check(containment);
     if (state.firstNonFinite >= 0) throw Error(c.name + ": the run diverged at step " + std::to_string(s + 1));
   }
   backend.synchronize();

@@ -43,6 +43,7 @@ void CpuBackend<D>::getParticles(ParticleSet<D>& ps) {
   ps.position = x_;
   ps.velocity = u_;
   ps.pressure = p_;
+  ps.kind = kind_;
 }
 
 template <int D>
@@ -70,7 +71,7 @@ void CpuBackend<D>::startOfStepRates() {
   const int n = size();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    if (isDummy(kind_[i])) continue;
+    if (!carriesPressure(kind_[i])) continue;
     nPrev_[i] = numberDensity<D>(i, x_.data(), nb, parameters_.small);
     dndtPrev_[i] = numberDensityRate<D>(i, x_.data(), u_.data(), nb, parameters_.small);
   }
@@ -121,7 +122,7 @@ DensityStats CpuBackend<D>::numberDensityAndSurface() {
   long interior = 0, surface = 0;
 #pragma omp parallel for schedule(static) reduction(+ : sumError, interior, surface) reduction(max : maxError)
   for (int i = 0; i < n; ++i) {
-    if (isDummy(kind_[i])) continue;
+    if (!carriesPressure(kind_[i])) continue;
     n_[i] = numberDensity<D>(i, x_.data(), nb, parameters_.small);
     const int count = parameters_.neighbourCountRule ? neighbourCount<D>(i, x_.data(), nb, parameters_.small.re) : 0;
     const bool onSurface = isFreeSurface<D>(n_[i], count, parameters_);
@@ -227,24 +228,33 @@ void CpuBackend<D>::correct(double dt) {
 }
 
 template <int D>
-StateCheck CpuBackend<D>::check(const Vec<D>& lo, const Vec<D>& hi) {
+StateCheck CpuBackend<D>::check(const Containment<D>& containment) {
   StateCheck c;
   const int n = size();
   for (int i = 0; i < n; ++i) {
     bool finite = std::isfinite(p_[i]);
-    bool inside = true;
-    for (int k = 0; k < D; ++k) {
-      finite = finite && std::isfinite(x_[i][k]) && std::isfinite(u_[i][k]);
-      inside = inside && x_[i][k] >= lo[k] && x_[i][k] <= hi[k];
-    }
+    for (int k = 0; k < D; ++k) finite = finite && std::isfinite(x_[i][k]) && std::isfinite(u_[i][k]);
     if (!finite && c.firstNonFinite < 0) c.firstNonFinite = i;
     if (!isFluid(kind_[i])) continue;
-    if (!inside && c.firstOutside < 0) c.firstOutside = i;
+    const Placement place = containment.place(x_[i]);
+    if (place == Placement::breached && c.firstBreach < 0) c.firstBreach = i;
+    c.outflow += place == Placement::outflow;
     const double s2 = norm2(u_[i]);
     c.maxSpeed = std::max(c.maxSpeed, std::sqrt(s2));
     c.kineticEnergy += 0.5 * s2;
   }
   return c;
+}
+
+template <int D>
+void CpuBackend<D>::removeOutflow(const Containment<D>& containment) {
+  const int n = size();
+  for (int i = 0; i < n; ++i)
+    if (isFluid(kind_[i]) && containment.place(x_[i]) == Placement::outflow) {
+      kind_[i] = ParticleKind::outflow;
+      u_[i] = Vec<D>::zero();
+      p_[i] = 0.0;
+    }
 }
 
 template <int D>

@@ -30,7 +30,8 @@ class CpuBackend final : public Backend<D> {
   LinearSolveReport solvePressure() override;
   void equationOfState() override;
   void correct(double dt) override;
-  StateCheck check(const Vec<D>& boxMin, const Vec<D>& boxMax) override;
+  StateCheck check(const Containment<D>& containment) override;
+  void removeOutflow(const Containment<D>& containment) override;
   std::size_t memoryBytes() const override;
 
   // For tests: the state of the last stages.

@@ -11,20 +11,27 @@ void CpuNeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vecto
   const int cells = grid.totalCells();
   keys_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) keys_[i] = grid.keyOf(x[i]);
+  for (int i = 0; i < n; ++i) keys_[i] = inNeighbourGrid(kind[i]) ? grid.keyOf(x[i]) : -1;
 
-  // Counting sort by key; stable, so particles are ascending within a cell.
+  // Counting sort by key; stable, so particles are ascending within a cell. Outflow particles are in
+  // no cell (key -1): nobody finds them.
   cellStart_.assign(cells, 0);
   cellEnd_.assign(cells, 0);
-  for (int i = 0; i < n; ++i) ++cellEnd_[keys_[i]];
+  int stored = 0;
+  for (int i = 0; i < n; ++i) {
+    if (keys_[i] < 0) continue;
+    ++cellEnd_[keys_[i]];
+    ++stored;
+  }
   int running = 0;
   for (int c = 0; c < cells; ++c) {
     cellStart_[c] = running;
     running += cellEnd_[c];
     cellEnd_[c] = cellStart_[c];
   }
-  sorted_.resize(n);
-  for (int i = 0; i < n; ++i) sorted_[cellEnd_[keys_[i]]++] = i;
+  sorted_.resize(stored);
+  for (int i = 0; i < n; ++i)
+    if (keys_[i] >= 0) sorted_[cellEnd_[keys_[i]]++] = i;
 
   const CellIndex<D> index{grid, cellStart_.data(), cellEnd_.data(), sorted_.data()};
   const Vec<D>* xp = x.data();
@@ -32,14 +39,14 @@ void CpuNeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vecto
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int count = 0;
-    if (!isDummy(kind[i])) forEachNearby<D>(i, xp, index, radius, [&count](int, const Vec<D>&) { ++count; });
+    if (carriesPressure(kind[i])) forEachNearby<D>(i, xp, index, radius, [&count](int, const Vec<D>&) { ++count; });
     offset_[i + 1] = count;
   }
   for (int i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
   index_.resize(offset_[n]);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    if (isDummy(kind[i])) continue;
+    if (!carriesPressure(kind[i])) continue;
     int* out = index_.data() + offset_[i];
     int k = 0;
     forEachNearby<D>(i, xp, index, radius, [out, &k](int j, const Vec<D>&) { out[k++] = j; });

@@ -11,8 +11,8 @@ namespace mps::cpu {
 template <int D>
 class CpuNeighbourSearch {
  public:
-  // Rows are built for fluid and wall particles only (dummies get an empty row: nothing is
-  // computed for them), but every particle can appear as a neighbour.
+  // Rows are built for fluid and wall particles only (dummies and outflow particles get an empty row:
+  // nothing is computed for them); every particle but the outflow ones can appear as a neighbour.
   void build(const std::vector<Vec<D>>& x, const std::vector<ParticleKind>& kind, const GridGeometry<D>& grid,
              double radius);
   NeighbourList list() const { return {offset_.data(), index_.data()}; }

@@ -33,13 +33,14 @@ struct CheckPartial {
   double maxSpeed;
   double kineticEnergy;
   long long firstNonFinite;
-  long long firstOutside;
+  long long firstBreach;
+  long long outflow;
 };
 struct CombineCheck {
   __host__ __device__ CheckPartial operator()(const CheckPartial& a, const CheckPartial& b) const {
     return {fmax(a.maxSpeed, b.maxSpeed), a.kineticEnergy + b.kineticEnergy,
             a.firstNonFinite < b.firstNonFinite ? a.firstNonFinite : b.firstNonFinite,
-            a.firstOutside < b.firstOutside ? a.firstOutside : b.firstOutside};
+            a.firstBreach < b.firstBreach ? a.firstBreach : b.firstBreach, a.outflow + b.outflow};
   }
 };
 
@@ -51,7 +52,7 @@ template <int D>
 __global__ void startOfStepRatesKernel(int n, const Vec<D>* x, const Vec<D>* u, const ParticleKind* kind,
                                        NeighbourList nb, MethodParameters<D> p, double* nPrev, double* dndtPrev) {
   const int i = particleIndex();
-  if (i >= n || isDummy(kind[i])) return;
+  if (i >= n || !carriesPressure(kind[i])) return;
   nPrev[i] = numberDensity<D>(i, x, nb, p.small);
   dndtPrev[i] = numberDensityRate<D>(i, x, u, nb, p.small);
 }
@@ -98,7 +99,7 @@ __global__ void densitySurfaceKernel(int n, const Vec<D>* x, const ParticleKind*
   if (i >= n) return;
   DensityPartial q{0.0, 0.0, 0, 0, 0};
   int isUnknown = 0;
-  if (!isDummy(kind[i])) {
+  if (carriesPressure(kind[i])) {
     const double ni = numberDensity<D>(i, x, nb, p.small);
     density[i] = ni;
     const int count = p.neighbourCountRule ? neighbourCount<D>(i, x, nb, p.small.re) : 0;
@@ -195,23 +196,31 @@ __global__ void pressureGradientKernel(int n, const Vec<D>* x, const double* pre
 
 template <int D>
 __global__ void checkKernel(int n, const Vec<D>* x, const Vec<D>* u, const double* pressure, const ParticleKind* kind,
-                            Vec<D> lo, Vec<D> hi, CheckPartial* partial) {
+                            Containment<D> containment, CheckPartial* partial) {
   const int i = particleIndex();
   if (i >= n) return;
   bool finite = isfinite(pressure[i]);
-  bool inside = true;
-  for (int k = 0; k < D; ++k) {
-    finite = finite && isfinite(x[i][k]) && isfinite(u[i][k]);
-    inside = inside && x[i][k] >= lo[k] && x[i][k] <= hi[k];
-  }
-  CheckPartial q{0.0, 0.0, finite ? LLONG_MAX : i, LLONG_MAX};
+  for (int k = 0; k < D; ++k) finite = finite && isfinite(x[i][k]) && isfinite(u[i][k]);
+  CheckPartial q{0.0, 0.0, finite ? LLONG_MAX : i, LLONG_MAX, 0};
   if (isFluid(kind[i])) {
-    if (!inside) q.firstOutside = i;
+    const Placement place = containment.place(x[i]);
+    if (place == Placement::breached) q.firstBreach = i;
+    q.outflow = place == Placement::outflow;
     const double s2 = norm2(u[i]);
     q.maxSpeed = sqrt(s2);
     q.kineticEnergy = 0.5 * s2;
   }
   partial[i] = q;
+}
+
+template <int D>
+__global__ void removeOutflowKernel(int n, const Vec<D>* x, Containment<D> containment, ParticleKind* kind, Vec<D>* u,
+                                    double* pressure) {
+  const int i = particleIndex();
+  if (i >= n || !isFluid(kind[i]) || containment.place(x[i]) != Placement::outflow) return;
+  kind[i] = ParticleKind::outflow;
+  u[i] = Vec<D>::zero();
+  pressure[i] = 0.0;
 }
 
 std::string mebibytes(std::size_t bytes) { return std::to_string(static_cast<long long>(bytes >> 20)) + " MiB"; }
@@ -286,6 +295,7 @@ void CudaBackend<D>::getParticles(ParticleSet<D>& ps) {
   ps.position.resize(n);
   ps.velocity.resize(n);
   ps.pressure.resize(n);
+  ps.kind.resize(n);
   auto fetch = [&](void* to, const void* from, std::size_t bytes) {
     if (bytes == 0) return;
     copyToHost(hostStaging_.data(), from, bytes);
@@ -294,6 +304,7 @@ void CudaBackend<D>::getParticles(ParticleSet<D>& ps) {
   fetch(ps.position.data(), x_.data(), n * sizeof(Vec<D>));
   fetch(ps.velocity.data(), u_.data(), n * sizeof(Vec<D>));
   fetch(ps.pressure.data(), p_.data(), n * sizeof(double));
+  fetch(ps.kind.data(), kind_.data(), n * sizeof(ParticleKind));
 }
 
 template <int D>
@@ -439,15 +450,15 @@ void CudaBackend<D>::correct(double dt) {
 }
 
 template <int D>
-StateCheck CudaBackend<D>::check(const Vec<D>& lo, const Vec<D>& hi) {
+StateCheck CudaBackend<D>::check(const Containment<D>& containment) {
   const int n = size();
   auto* partial = reinterpret_cast<CheckPartial*>(partials_.data());
   auto* total = reinterpret_cast<CheckPartial*>(reduced_.data());
-  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), lo, hi, partial);
+  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), containment, partial);
   MPS_KERNEL_CHECK(checkKernel);
   MPS_CUB(cubTemp_, "cub::DeviceReduce::Reduce (state check)", [&](void* temp, std::size_t& bytes) {
     return cub::DeviceReduce::Reduce(temp, bytes, partial, total, n, CombineCheck{},
-                                     CheckPartial{0.0, 0.0, LLONG_MAX, LLONG_MAX});
+                                     CheckPartial{0.0, 0.0, LLONG_MAX, LLONG_MAX, 0});
   });
   CheckPartial sums{};
   copyToHost(&sums, total, sizeof sums);
@@ -455,8 +466,16 @@ StateCheck CudaBackend<D>::check(const Vec<D>& lo, const Vec<D>& hi) {
   c.maxSpeed = sums.maxSpeed;
   c.kineticEnergy = sums.kineticEnergy;
   c.firstNonFinite = sums.firstNonFinite == LLONG_MAX ? -1 : static_cast<long>(sums.firstNonFinite);
-  c.firstOutside = sums.firstOutside == LLONG_MAX ? -1 : static_cast<long>(sums.firstOutside);
+  c.firstBreach = sums.firstBreach == LLONG_MAX ? -1 : static_cast<long>(sums.firstBreach);
+  c.outflow = static_cast<long>(sums.outflow);
   return c;
+}
+
+template <int D>
+void CudaBackend<D>::removeOutflow(const Containment<D>& containment) {
+  const int n = size();
+  removeOutflowKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), containment, kind_.data(), u_.data(), p_.data());
+  MPS_KERNEL_CHECK(removeOutflowKernel);
 }
 
 template <int D>

@@ -39,7 +39,8 @@ class CudaBackend final : public Backend<D> {
   LinearSolveReport solvePressure() override;
   void equationOfState() override;
   void correct(double dt) override;
-  StateCheck check(const Vec<D>& boxMin, const Vec<D>& boxMax) override;
+  StateCheck check(const Containment<D>& containment) override;
+  void removeOutflow(const Containment<D>& containment) override;
   void synchronize() override;
   std::size_t memoryBytes() const override;
 

@@ -8,10 +8,11 @@
 namespace mps::cuda {
 namespace {
 
+// Outflow particles get the key one past the last cell: sorted behind every cell, in none.
 template <int D>
-__global__ void cellKeyKernel(int n, const Vec<D>* x, GridGeometry<D> grid, int* keys) {
+__global__ void cellKeyKernel(int n, const Vec<D>* x, const ParticleKind* kind, GridGeometry<D> grid, int* keys) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < n) keys[i] = grid.keyOf(x[i]);
+  if (i < n) keys[i] = inNeighbourGrid(kind[i]) ? grid.keyOf(x[i]) : grid.totalCells();
 }
 
 __global__ void identityKernel(int n, int* index) {
@@ -21,10 +22,11 @@ __global__ void identityKernel(int n, int* index) {
 
 // A cell starts where the sorted key differs from the one before, and ends where it differs from
 // the one after.
-__global__ void cellBoundsKernel(int n, const int* sortedKeys, int* cellStart, int* cellEnd) {
+__global__ void cellBoundsKernel(int n, int cells, const int* sortedKeys, int* cellStart, int* cellEnd) {
   const int s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= n) return;
   const int key = sortedKeys[s];
+  if (key == cells) return;  // outflow particles
   if (s == 0 || sortedKeys[s - 1] != key) cellStart[key] = s;
   if (s == n - 1 || sortedKeys[s + 1] != key) cellEnd[key] = s + 1;
 }
@@ -36,7 +38,7 @@ __global__ void countKernel(int n, const Vec<D>* x, const ParticleKind* kind, Ce
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i > n) return;
   int count = 0;
-  if (i < n && !isDummy(kind[i])) forEachNearby<D>(i, x, cells, radius, [&count](int, const Vec<D>&) { ++count; });
+  if (i < n && carriesPressure(kind[i])) forEachNearby<D>(i, x, cells, radius, [&count](int, const Vec<D>&) { ++count; });
   counts[i] = count;
 }
 
@@ -44,7 +46,7 @@ template <int D>
 __global__ void fillKernel(int n, const Vec<D>* x, const ParticleKind* kind, CellIndex<D> cells, double radius,
                            const int* offset, int* index) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n || isDummy(kind[i])) return;
+  if (i >= n || !carriesPressure(kind[i])) return;
   int* out = index + offset[i];
   int k = 0;
   forEachNearby<D>(i, x, cells, radius, [out, &k](int j, const Vec<D>&) {
@@ -84,16 +86,16 @@ void CudaNeighbourSearch<D>::build(const Vec<D>* x, const ParticleKind* kind, in
   counts_.resize(n + 1);
   offset_.resize(n + 1);
 
-  cellKeyKernel<D><<<blocksFor(n), blockSize>>>(n, x, grid, keys_.data());
+  cellKeyKernel<D><<<blocksFor(n), blockSize>>>(n, x, kind, grid, keys_.data());
   MPS_KERNEL_CHECK(cellKeyKernel);
   // Radix sort is stable: particles stay ascending within a cell, as after the CPU's counting sort.
-  const int endBit = bitsFor(cells);
+  const int endBit = bitsFor(cells + 1);
   MPS_CUB(cubTemp_, "cub::DeviceRadixSort::SortPairs", [&](void* temp, std::size_t& bytes) {
     return cub::DeviceRadixSort::SortPairs(temp, bytes, keys_.data(), sortedKeys_.data(), identity_.data(),
                                            sorted_.data(), n, 0, endBit);
   });
   fillBytes(cellStart_.data(), 0xff, cells * sizeof(int));  // -1: empty cell
-  cellBoundsKernel<<<blocksFor(n), blockSize>>>(n, sortedKeys_.data(), cellStart_.data(), cellEnd_.data());
+  cellBoundsKernel<<<blocksFor(n), blockSize>>>(n, cells, sortedKeys_.data(), cellStart_.data(), cellEnd_.data());
   MPS_KERNEL_CHECK(cellBoundsKernel);
 
   const CellIndex<D> index{grid, cellStart_.data(), cellEnd_.data(), sorted_.data()};

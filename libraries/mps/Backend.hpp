@@ -4,6 +4,7 @@
 // (ParticleOperators.hpp, PressureMatrix.hpp). The time loop (Simulation) calls them in the order of
 // mps-equations.md section 5 and times each phase.
 #include "core/Vec.hpp"
+#include "mps/Containment.hpp"
 #include "mps/MethodParameters.hpp"
 #include "mps/NeighbourGrid.hpp"
 #include "mps/StepPlan.hpp"
@@ -34,7 +35,8 @@ struct StateCheck {
   double maxSpeed = 0.0;       // over fluid particles
   double kineticEnergy = 0.0;  // sum over fluid of |u|^2 / 2 (times the particle mass by the caller)
   long firstNonFinite = -1;    // first particle (input order) with a NaN or Inf position, velocity or pressure
-  long firstOutside = -1;      // first particle (input order) outside the domain box
+  long firstBreach = -1;       // first fluid particle (input order) that passed through a wall (Containment.hpp)
+  long outflow = 0;            // fluid particles now out of the domain or over a wall: removeOutflow parks them
 };
 
 template <int D>
@@ -45,7 +47,7 @@ class Backend {
 
   // Takes the particles (positions, velocities, pressures, kinds) and the neighbour-grid box.
   virtual void setParticles(const ParticleSet<D>& particles, const GridGeometry<D>& grid) = 0;
-  // Copies positions, velocities and pressures back, in the order given to setParticles.
+  // Copies positions, velocities, pressures and kinds back, in the order given to setParticles.
   virtual void getParticles(ParticleSet<D>& particles) = 0;
   // Keeps a copy of positions, velocities and pressures; rollback() restores it (the last good state
   // of a diverging step).
@@ -61,7 +63,9 @@ class Backend {
   virtual LinearSolveReport solvePressure() = 0;  // warm start from the last pressure
   virtual void equationOfState() = 0;        // weakly compressible pressure
   virtual void correct(double dt) = 0;       // clamp, p_hat, gradient, u^{k+1}, r^{k+1}
-  virtual StateCheck check(const Vec<D>& boxMin, const Vec<D>& boxMax) = 0;
+  virtual StateCheck check(const Containment<D>& containment) = 0;
+  // Makes the fluid particles that check() counted as outflow outflow particles, at rest, p = 0.
+  virtual void removeOutflow(const Containment<D>& containment) = 0;
 
   // Waits for queued device work (so that phase timers measure it).
   virtual void synchronize() {}

@@ -3,6 +3,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/TimeDirectories.hpp"
+#include "mps/Containment.hpp"
 #include "mps/MethodParameters.hpp"
 #include "mps/StepSequence.hpp"
 #include "mps/TimeStepControl.hpp"
@@ -44,11 +45,13 @@ std::pair<Vec<D>, Vec<D>> boundingBox(const ParticleSet<D>& ps) {
     lo[k] = std::numeric_limits<double>::max();
     hi[k] = -std::numeric_limits<double>::max();
   }
-  for (const auto& x : ps.position)
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (isOutflow(ps.kind[i])) continue;  // they may lie outside the domain they left
     for (int k = 0; k < D; ++k) {
-      lo[k] = std::min(lo[k], x[k]);
-      hi[k] = std::max(hi[k], x[k]);
+      lo[k] = std::min(lo[k], ps.position[i][k]);
+      hi[k] = std::max(hi[k], ps.position[i][k]);
     }
+  }
   return {lo, hi};
 }
 
@@ -61,6 +64,7 @@ double fallSpeed(const ParticleSet<D>& ps, const Vec<D>& g) {
   const double gmag = norm(g);
   double lowest = std::numeric_limits<double>::max(), top = -lowest, start2 = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (isOutflow(ps.kind[i])) continue;
     const double h = gmag > 0.0 ? -dot(ps.position[i], g) / gmag : 0.0;
     lowest = std::min(lowest, h);
     if (!isFluid(ps.kind[i])) continue;
@@ -104,19 +108,24 @@ std::pair<Vec<D>, Vec<D>> domainBox(const std::filesystem::path& caseDir, const 
   return {lo, hi};
 }
 
-// The box fluid must stay in: the bounding box of the inner wall layer (wall particles) on every side the
-// start fluid lies within, except the side gravity points away from (an open top may splash), and
-// the domain elsewhere. Fluid outside it has passed through a wall: caught in the step it happens,
-// so the last good time written is still sane.
+// Where fluid may be (Containment.hpp): the domain; the walled box, which is the bounding box of the
+// inner wall layer on every side the start fluid lies within, except the side gravity points away
+// from (an open top may splash), and the domain elsewhere; and the rim, the top of the walls.
 template <int D>
-std::pair<Vec<D>, Vec<D>> containmentBox(const ParticleSet<D>& ps, const Vec<D>& g, const Vec<D>& domainMin,
-                                         const Vec<D>& domainMax) {
+Containment<D> containment(const ParticleSet<D>& ps, const Vec<D>& g, const Vec<D>& domainMin, const Vec<D>& domainMax) {
   Vec<D> wallLo = domainMax, wallHi = domainMin, fluidLo = domainMax, fluidHi = domainMin;
+  Containment<D> c;
+  c.domainMin = c.walledMin = domainMin;
+  c.domainMax = c.walledMax = domainMax;
+  const double gmag = norm(g);
+  if (gmag > 0.0) c.up = (-1.0 / gmag) * g;
+  c.rim = -std::numeric_limits<double>::max();
   bool walls = false;
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (isDummy(ps.kind[i])) continue;
     const bool fluid = isFluid(ps.kind[i]);
+    if (!fluid && !isWall(ps.kind[i])) continue;
     walls = walls || !fluid;
+    if (!fluid) c.rim = std::max(c.rim, dot(ps.position[i], c.up));
     Vec<D>& lo = fluid ? fluidLo : wallLo;
     Vec<D>& hi = fluid ? fluidHi : wallHi;
     for (int k = 0; k < D; ++k) {
@@ -124,13 +133,12 @@ std::pair<Vec<D>, Vec<D>> containmentBox(const ParticleSet<D>& ps, const Vec<D>&
       hi[k] = std::max(hi[k], ps.position[i][k]);
     }
   }
-  Vec<D> lo = domainMin, hi = domainMax;
-  if (!walls) return {lo, hi};
+  if (!walls) return c;
   for (int k = 0; k < D; ++k) {
-    if (g[k] <= 0.0 && wallLo[k] < fluidLo[k]) lo[k] = wallLo[k];
-    if (g[k] >= 0.0 && wallHi[k] > fluidHi[k]) hi[k] = wallHi[k];
+    if (g[k] <= 0.0 && wallLo[k] < fluidLo[k]) c.walledMin[k] = wallLo[k];
+    if (g[k] >= 0.0 && wallHi[k] > fluidHi[k]) c.walledMax[k] = wallHi[k];
   }
-  return {lo, hi};
+  return c;
 }
 
 template <int D>
@@ -230,7 +238,9 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
       << " l0), n0 = " << parameters.largeLattice.n0 << ", lambda = " << parameters.largeLattice.lambda / (settings.spacing * settings.spacing)
       << " l0^2 (re " << settings.laplacianRadius << " l0)\n";
   log << "Particles: " << particles.size() << " (fluid " << particles.count(ParticleKind::fluid) << ", wall "
-      << particles.count(ParticleKind::wall) << ", dummy " << particles.count(ParticleKind::dummy) << ")\n";
+      << particles.count(ParticleKind::wall) << ", dummy " << particles.count(ParticleKind::dummy);
+  if (particles.count(ParticleKind::outflow) > 0) log << ", outflow " << particles.count(ParticleKind::outflow);
+  log << ")\n";
   printStepPlan(plan, log);
 
   // A particle three times faster than any fall in the case could make it is a blow-up the energy
@@ -238,7 +248,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
   const double speedLimit = 3.0 * fallSpeed(particles, parameters.g) + 0.1 * settings.spacing / rc.maxDeltaT;
   const auto [boxMin, boxMax] = domainBox<D>(caseDir, particles, settings.spacing, parameters.g, speedLimit);
   const GridGeometry<D> grid = gridFor<D>(boxMin, boxMax, parameters.searchRadius);
-  const auto [fluidMin, fluidMax] = containmentBox<D>(particles, parameters.g, boxMin, boxMax);
+  const Containment<D> bounds = containment<D>(particles, parameters.g, boxMin, boxMax);
   std::unique_ptr<Backend<D>> backend = makeBackend(parameters, plan, settings.linearSolver);
   log << "Backend: " << backend->name() << "\n";
   log << "Starting time loop from Time = " << start.name << "\n" << std::endl;
@@ -296,14 +306,13 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
         failure = "the pressure solver did not converge within maxIter " + std::to_string(settings.linearSolver.maxIter) +
                   " two steps in a row (final residual " + std::to_string(solve.finalResidual) + ")";
     }
-    const StateCheck state = backend->check(fluidMin, fluidMax);
+    const StateCheck state = backend->check(bounds);
     if (failure.empty() && state.firstNonFinite >= 0)
       failure = "particle " + std::to_string(particles.id[state.firstNonFinite]) +
                 " has a non-finite position, velocity or pressure";
-    if (failure.empty() && state.firstOutside >= 0)
-      failure = "fluid particle " + std::to_string(particles.id[state.firstOutside]) +
-                " left the domain or passed through a wall (it is outside the inner wall layer's bounding box, or the domain: "
-                "set `domain` in system/mpsSchemes if the case needs a larger one)";
+    if (failure.empty() && state.firstBreach >= 0)
+      failure = "fluid particle " + std::to_string(particles.id[state.firstBreach]) +
+                " passed through a wall (it is outside the inner wall layer's bounding box, below the top of the walls)";
     if (failure.empty() && state.kineticEnergy > energyLimit)
       failure = "the kinetic energy of the fluid (sum of |u|^2/2 over its particles: " +
                 std::to_string(state.kineticEnergy) + " m^2/s^2) exceeds " + std::to_string(energyLimit) +
@@ -318,6 +327,12 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
       writeTime(t, index, dt);
       throw Error("diverged at step " + std::to_string(index + 1) + " (Time = " + timeName(tNew, rc.timePrecision) +
                   "): " + failure + ". The last good time " + timeName(t, rc.timePrecision) + " was written.");
+    }
+    if (state.outflow > 0) {
+      backend->removeOutflow(bounds);
+      summary.outflow += state.outflow;
+      log << "Outflow: " << state.outflow << " fluid particles left the domain (" << summary.outflow
+          << " in this run)\n";
     }
     maxSpeed = state.maxSpeed;
     t = tNew;

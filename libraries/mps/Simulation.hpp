@@ -27,6 +27,7 @@ struct RunSummary {
   std::size_t particles = 0;
   double wallSeconds = 0.0;
   long solverIterations = 0;
+  long outflow = 0;  // fluid particles that left the domain during the run (Containment.hpp)
   std::size_t memoryBytes = 0;
   std::vector<PhaseTime> phases;  // in step order
 };

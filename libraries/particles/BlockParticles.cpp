@@ -19,6 +19,7 @@ int precedence(ParticleKind kind) {
     case ParticleKind::dummy:
       return 1;
     case ParticleKind::fluid:
+    case ParticleKind::outflow:  // never made here
       return 0;
   }
   return 0;
@@ -31,6 +32,7 @@ std::size_t& countOf(RegionCount& count, ParticleKind kind) {
     case ParticleKind::dummy:
       return count.dummy;
     case ParticleKind::fluid:
+    case ParticleKind::outflow:  // never made here
       break;
   }
   return count.fluid;

@@ -85,7 +85,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const std::vector<FieldData>& fields, do
   data->GetFieldData()->AddArray(timeValue);
   vtkNew<vtkStringArray> kindNames;
   kindNames->SetName("kindNames");
-  for (ParticleKind k : {ParticleKind::fluid, ParticleKind::wall, ParticleKind::dummy})
+  for (ParticleKind k : {ParticleKind::fluid, ParticleKind::wall, ParticleKind::dummy, ParticleKind::outflow})
     kindNames->InsertNextValue(std::to_string(static_cast<int>(k)) + " " + kindName(k));
   data->GetFieldData()->AddArray(kindNames);
   return data;

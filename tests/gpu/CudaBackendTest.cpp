@@ -151,12 +151,14 @@ void compareStages(const Scheme& scheme) {
   // velocity changes: 1e-6 of the largest speed, 1e-9 of the tank's size for the positions.
   requireClose(flatten(gpuState.velocity), flatten(cpuState.velocity), 1e-6, "velocity after one step");
   requireClose(flatten(gpuState.position), flatten(cpuState.position), 1e-9, "position after one step");
-  const StateCheck cpuCheck = b.cpu.check(b.domain.lo, b.domain.hi);
-  const StateCheck gpuCheck = b.gpu.check(b.domain.lo, b.domain.hi);
+  const Containment<D> box = Containment<D>::box(b.domain.lo, b.domain.hi);
+  const StateCheck cpuCheck = b.cpu.check(box);
+  const StateCheck gpuCheck = b.gpu.check(box);
   REQUIRE(gpuCheck.maxSpeed == Approx(cpuCheck.maxSpeed).epsilon(1e-6));
   REQUIRE(gpuCheck.kineticEnergy == Approx(cpuCheck.kineticEnergy).epsilon(1e-6));
   REQUIRE(gpuCheck.firstNonFinite == -1);
-  REQUIRE(gpuCheck.firstOutside == -1);
+  REQUIRE(gpuCheck.firstBreach == -1);
+  REQUIRE(gpuCheck.outflow == 0);
 
   // Rollback restores the checkpoint bit for bit.
   b.gpu.rollback();
@@ -185,7 +187,8 @@ void compareSteps(Scheme scheme, int steps) {
     // the recomputed residual against it) may differ; both residuals must still be tiny.
     REQUIRE(gpuStep.solve.finalResidual <= 1e-10);
     REQUIRE(cpuStep.solve.finalResidual <= 1e-10);
-    const StateCheck c = b.cpu.check(b.domain.lo, b.domain.hi), g = b.gpu.check(b.domain.lo, b.domain.hi);
+    const Containment<D> box = Containment<D>::box(b.domain.lo, b.domain.hi);
+    const StateCheck c = b.cpu.check(box), g = b.gpu.check(box);
     REQUIRE(c.firstNonFinite == -1);
     REQUIRE(g.firstNonFinite == -1);
   }
@@ -199,24 +202,62 @@ void compareSteps(Scheme scheme, int steps) {
   REQUIRE(gpuTimer.phases().size() == cpuTimer.phases().size());
 }
 
+// The state check finds the first non-finite particle and the first that passed through a wall,
+// counts the fluid that flows out, and removeOutflow parks exactly those, on both backends.
 template <int D>
 void checkFindsTheFirstBadParticle() {
   ParticleSet<D> ps = BackendPair<D>::makeParticles(0.01, 3);
   std::vector<std::size_t> fluid;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (isFluid(ps.kind[i])) fluid.push_back(i);
-  const std::size_t nonFinite = fluid[fluid.size() / 2], outside = fluid[fluid.size() / 3];
+  double fluidRight = -1e300, top = -1e300;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    top = std::max(top, ps.position[i][D - 1]);
+    if (!isFluid(ps.kind[i])) continue;
+    fluid.push_back(i);
+    fluidRight = std::max(fluidRight, ps.position[i][0]);
+  }
+  const std::size_t nonFinite = fluid[fluid.size() / 2], breach = fluid[fluid.size() / 3],
+                    outflow = fluid[fluid.size() / 4];
   BackendPair<D> b(comparisonSchemes(D, 0.01).front().settings);
   const bench::Domain<D> domain = b.domain;
+  // A wall just right of the fluid, as high as the highest particle.
+  Containment<D> containment = Containment<D>::box(domain.lo, domain.hi);
+  containment.walledMax[0] = fluidRight + 0.005;
+  containment.up[D - 1] = 1.0;
+  containment.rim = top;
   ps.velocity[nonFinite][0] = std::numeric_limits<double>::quiet_NaN();
-  ps.position[outside][D - 1] = domain.hi[D - 1] + 1.0;
+  ps.position[breach][0] = fluidRight + 0.01;                  // through the wall, below its top
+  ps.position[outflow][D - 1] = domain.hi[D - 1] + 1.0;        // out of the domain
   b.cpu.setParticles(ps, domain.grid);
   b.gpu.setParticles(ps, domain.grid);
-  const StateCheck c = b.cpu.check(domain.lo, domain.hi), g = b.gpu.check(domain.lo, domain.hi);
+  const StateCheck c = b.cpu.check(containment), g = b.gpu.check(containment);
   REQUIRE(c.firstNonFinite == static_cast<long>(nonFinite));
   REQUIRE(g.firstNonFinite == static_cast<long>(nonFinite));
-  REQUIRE(c.firstOutside == static_cast<long>(outside));
-  REQUIRE(g.firstOutside == static_cast<long>(outside));
+  REQUIRE(c.firstBreach == static_cast<long>(breach));
+  REQUIRE(g.firstBreach == static_cast<long>(breach));
+  REQUIRE(c.outflow == 1);
+  REQUIRE(g.outflow == 1);
+  b.cpu.removeOutflow(containment);
+  b.gpu.removeOutflow(containment);
+  ParticleSet<D> cpuState = ps, gpuState = ps;
+  b.cpu.getParticles(cpuState);
+  b.gpu.getParticles(gpuState);
+  REQUIRE(gpuState.kind == cpuState.kind);
+  REQUIRE(cpuState.count(ParticleKind::outflow) == 1);
+  REQUIRE(cpuState.kind[outflow] == ParticleKind::outflow);
+  REQUIRE(norm(gpuState.velocity[outflow]) == 0.0);
+  REQUIRE(gpuState.pressure[outflow] == 0.0);
+  // The outflow particle is in no neighbour list, and has none (the NaN particle made finite first).
+  ps = cpuState;
+  ps.velocity[nonFinite][0] = 0.0;
+  ps.position[breach][0] = fluidRight;
+  b.cpu.setParticles(ps, domain.grid);
+  b.gpu.setParticles(ps, domain.grid);
+  b.cpu.buildNeighbours();
+  b.gpu.buildNeighbours();
+  requireSameNeighbours(b);
+  const NeighbourList list = b.cpu.neighbours();
+  REQUIRE(list.begin(static_cast<int>(outflow)) == list.end(static_cast<int>(outflow)));
+  for (int m = 0; m < list.end(static_cast<int>(ps.size()) - 1); ++m) REQUIRE(list[m] != static_cast<int>(outflow));
 }
 
 }  // namespace

@@ -154,12 +154,75 @@ TEST_CASE("every method variant marches a dam break for a few steps without NaN"
       Run r = makeRun(s, ps);
       const double dt = s.pressure == PressureModel::weaklyCompressible ? 1e-4 : 1e-3;
       for (int k = 0; k < 5; ++k) step(r, dt);
-      const StateCheck c = r.backend->check(Vec<2>{{-1.0, -1.0}}, Vec<2>{{2.0, 2.0}});
+      const StateCheck c = r.backend->check(Containment<2>::box(Vec<2>{{-1.0, -1.0}}, Vec<2>{{2.0, 2.0}}));
       INFO("variant " << v.name << ", kernel " << kernel);
       CHECK(c.firstNonFinite < 0);
-      CHECK(c.firstOutside < 0);
+      CHECK(c.firstBreach < 0);
+      CHECK(c.outflow == 0);
       CHECK(c.maxSpeed > 0.0);         // gravity has acted
       CHECK(c.maxSpeed < 5 * 9.81 * dt * 5 + 0.5);  // and nothing exploded
     }
+  }
+}
+
+TEST_CASE("fluid out of the domain or over a wall flows out: parked, at rest, in no neighbour list", "[backend][outflow]") {
+  ParticleSet<2> ps = smallDamBreak();
+  double top = -1.0, right = -1.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (isWall(ps.kind[i])) {
+      top = std::max(top, ps.position[i][1]);
+      right = std::max(right, ps.position[i][0]);
+    }
+  // The tank's walled box and rim, as the solver derives them; the domain a little larger.
+  Containment<2> c = Containment<2>::box(Vec<2>{{-0.4, -0.4}}, Vec<2>{{0.8, 0.9}});
+  c.walledMin = Vec<2>{{-0.01, -0.01}};
+  c.walledMax = Vec<2>{{right, 0.9}};
+  c.up = Vec<2>{{0.0, 1.0}};
+  c.rim = top;
+  std::vector<std::size_t> fluid;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (isFluid(ps.kind[i])) fluid.push_back(i);
+  const std::size_t overTheWall = fluid[3], outOfDomain = fluid[7], throughTheWall = fluid[11];
+  ps.position[overTheWall] = Vec<2>{{right + 0.02, top + 0.02}};
+  ps.velocity[overTheWall] = Vec<2>{{1.0, 0.5}};
+  ps.position[outOfDomain] = Vec<2>{{0.2, 0.95}};
+
+  MethodSettings s = test::defaultSettings(2);
+  {
+    ParticleSet<2> breached = ps;
+    breached.position[throughTheWall] = Vec<2>{{right + 0.02, top - 0.1}};
+    Run r = makeRun(s, breached);
+    const StateCheck state = r.backend->check(c);
+    CHECK(state.firstBreach == static_cast<long>(throughTheWall));
+    CHECK(state.outflow == 2);
+  }
+  Run r = makeRun(s, ps);
+  const StateCheck state = r.backend->check(c);
+  CHECK(state.firstBreach < 0);
+  REQUIRE(state.outflow == 2);
+  r.backend->removeOutflow(c);
+  ParticleSet<2> after = ps;
+  r.backend->getParticles(after);
+  CHECK(after.count(ParticleKind::outflow) == 2);
+  CHECK(after.count(ParticleKind::fluid) == ps.count(ParticleKind::fluid) - 2);
+  for (std::size_t i : {overTheWall, outOfDomain}) {
+    CHECK(after.kind[i] == ParticleKind::outflow);
+    CHECK(norm(after.velocity[i]) == 0.0);
+    CHECK(after.pressure[i] == 0.0);
+  }
+  CHECK(r.backend->check(c).outflow == 0);  // counted once
+
+  // A step later the parked particles have not moved and nobody sees them.
+  step(r, 1e-3);
+  r.backend->getParticles(after);
+  const NeighbourList nb = r.backend->neighbours();
+  for (std::size_t i : {overTheWall, outOfDomain}) {
+    CHECK(after.position[i][0] == ps.position[i][0]);
+    CHECK(after.position[i][1] == ps.position[i][1]);
+    CHECK(nb.begin(static_cast<int>(i)) == nb.end(static_cast<int>(i)));
+  }
+  for (int m = 0; m < nb.end(static_cast<int>(ps.size()) - 1); ++m) {
+    CHECK(nb[m] != static_cast<int>(overTheWall));
+    CHECK(nb[m] != static_cast<int>(outOfDomain));
   }
 }

@@ -116,10 +116,11 @@ TEST_CASE("the vtp carries the time and the legend of kind as field data", "") {
   CHECK(time->GetTuple1(0) == 0.375);
   auto* names = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("kindNames"));
   REQUIRE(names != nullptr);
-  REQUIRE(names->GetNumberOfValues() == 3);
+  REQUIRE(names->GetNumberOfValues() == 4);
   CHECK(names->GetValue(0) == "0 fluid");
   CHECK(names->GetValue(1) == "1 wall");
   CHECK(names->GetValue(2) == "2 dummy");
+  CHECK(names->GetValue(3) == "3 outflow");
 }
 
 TEST_CASE("writing without positions is an error naming the file", "") {

@@ -1,7 +1,9 @@
 # A small 3D case: a dam break in a narrow tank (see system/blockParticlesDict), past the impact on the
 # far wall (the front gets there at about 0.2 s).
 expect=completes
-criterion="runs to endTime, bounded; front 1 <= Z <= 4 + l0/a at every written time"
+# The run-up on the far wall goes higher than its top (3a = 1.5 H): a splash may flow out over it.
+maxOutflow=0.1
+criterion="runs to endTime, bounded (at most 10 % of the water splashed out over the far wall); front 1 <= Z <= 4 + l0/a at every written time"
 threeDVersion() {
     setEntry constant/g value "(0 0 -9.81)"
     setEntry system/blockParticlesDict spacing "$1"

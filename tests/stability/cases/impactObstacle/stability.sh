@@ -2,7 +2,9 @@
 # (x in [2a, 2a + 4 l0], 8 l0 high): the jet over the box, the impact on the far wall, run past both.
 geometry=damBreak2D
 expect=completes
-criterion="runs to endTime, bounded; at every written time no fluid particle centre inside the box (its wall layer excluded)"
+# The run-up on the far wall goes higher than its top (3a = 1.5 H): a splash may flow out over it.
+maxOutflow=0.1
+criterion="runs to endTime, bounded (at most 10 % of the water splashed out over the far wall); at every written time no fluid particle centre inside the box (its wall layer excluded)"
 shortVersion() { setEntry system/controlDict endTime 0.4; }
 fullVersion() { setEntry system/controlDict endTime 2; }
 metric() {

@@ -2,7 +2,9 @@
 # wall at about 0.27 s, runs up it and falls back; run well past the impact.
 geometry=damBreak2D
 expect=completes
-criterion="runs to endTime, bounded; the front reaches the far wall (largest Z >= 3.9) and never passes its wall layer (Z <= 4 + l0/a)"
+# The run-up on the far wall goes higher than its top (3a = 1.5 H): a splash may flow out over it.
+maxOutflow=0.1
+criterion="runs to endTime, bounded (at most 10 % of the water splashed out over the far wall); the front reaches the far wall (largest Z >= 3.9) and never passes its wall layer (Z <= 4 + l0/a)"
 shortVersion() { setEntry system/controlDict endTime 0.4; }
 fullVersion() { setEntry system/controlDict endTime 2; }
 metric() {
