@@ -3,11 +3,14 @@
 // names (the step sequence of mps/StepSequence.hpp), and writes one table row per run.
 //
 //   mpsBench [-steps N] [-cpuBudget SECONDS] [-series paper|2d|3d|all] [-out FILE] [-noGpu] [-noCpu]
+//            [-gpuOrder byCell|input|both]
 //
 // Series (l0 = 0.01 m, dt = 1e-3 s fixed, defaults of MethodSettings.hpp, rho 1000, nu 1e-6):
 //   paper  the paper's 2D dam breaks: water column L = H = 0.3 .. 0.7 m on a floor of 4L
 //   2d     2D size series, L = H = 1 .. 8 m (10 k .. 640 k fluid particles)
 //   3d     3D size series, L = H = 0.2 .. 1.3 m, depth L/2 (4 k .. 1.1 M fluid particles)
+// -gpuOrder: how the GPU stores the particles (CudaBackend.hpp): sorted by cell (the solver's way,
+// the default), in input order, or both, one row each (the rows of the input order say so).
 // A CPU run whose time, estimated from the last CPU run of the same thread count, exceeds
 // -cpuBudget seconds (default 600) is skipped and listed as such.
 #include "DamBreakParticles.hpp"
@@ -47,6 +50,7 @@ struct Options {
   std::string out = "mpsBench.txt";
   bool gpu = true;
   bool cpu = true;
+  std::string gpuOrder = "byCell";
 };
 
 struct Case {
@@ -145,7 +149,7 @@ std::string phaseShares(const Row& r) {
 
 void printRow(std::ostream& out, const Row& r) {
   out << std::left << std::setw(16) << r.caseName << std::right << std::setw(10) << r.particles << "  "
-      << std::left << std::setw(28) << r.device.substr(0, 27) << std::right << std::setw(4) << r.threads;
+      << std::left << std::setw(34) << r.device.substr(0, 33) << std::right << std::setw(4) << r.threads;
   if (!r.note.empty()) {
     out << "  " << r.note << "\n";
     return;
@@ -159,7 +163,7 @@ void printRow(std::ostream& out, const Row& r) {
 
 void printHeader(std::ostream& out) {
   out << std::left << std::setw(16) << "case" << std::right << std::setw(10) << "particles" << "  " << std::left
-      << std::setw(28) << "device" << std::right << std::setw(4) << "thr" << std::setw(12) << "ms/step"
+      << std::setw(34) << "device" << std::right << std::setw(4) << "thr" << std::setw(12) << "ms/step"
       << std::setw(12) << "part-step/s" << std::setw(9) << "PCG it" << std::setw(10) << "MiB" << std::setw(8)
       << "B/part" << "  phase shares\n";
 }
@@ -174,11 +178,15 @@ void runCase(const Case& c, const Options& o, std::map<int, double>& cpuSecondsP
   const Domain<D> domain = damBreakDomain(particles, parameters.searchRadius);
 #ifdef MPS_HAVE_CUDA
   if (o.gpu && cuda::gpuCount() > 0) {
-    cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver);
-    Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
-    row.device = cuda::deviceName();
-    row.threads = 0;
-    emit(row);
+    for (const cuda::ParticleOrder order : {cuda::ParticleOrder::byCell, cuda::ParticleOrder::input}) {
+      const bool input = order == cuda::ParticleOrder::input;
+      if (o.gpuOrder != "both" && o.gpuOrder != (input ? "input" : "byCell")) continue;
+      cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver, order);
+      Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
+      row.device = cuda::deviceName() + (input ? " input order" : "");
+      row.threads = 0;
+      emit(row);
+    }
   }
 #endif
   if (!o.cpu) return;
@@ -225,11 +233,15 @@ Options parse(int argc, char* argv[]) {
     else if (arg == "-out") o.out = value();
     else if (arg == "-noGpu") o.gpu = false;
     else if (arg == "-noCpu") o.cpu = false;
+    else if (arg == "-gpuOrder") o.gpuOrder = value();
     else throw Error("unknown option " + arg +
-                     " (options: -steps N -cpuBudget SECONDS -series paper|2d|3d|all -out FILE -noGpu -noCpu)");
+                     " (options: -steps N -cpuBudget SECONDS -series paper|2d|3d|all -out FILE -noGpu -noCpu "
+                     "-gpuOrder byCell|input|both)");
   }
   if (o.steps < 1) throw Error("option -steps: must be >= 1");
   if (cases(o.series).empty()) throw Error("option -series: '" + o.series + "' is not one of: paper 2d 3d all");
+  if (o.gpuOrder != "byCell" && o.gpuOrder != "input" && o.gpuOrder != "both")
+    throw Error("option -gpuOrder: '" + o.gpuOrder + "' is not one of: byCell input both");
   return o;
 }
 

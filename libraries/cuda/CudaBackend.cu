@@ -196,15 +196,16 @@ __global__ void pressureGradientKernel(int n, const Vec<D>* x, const double* pre
 
 template <int D>
 __global__ void checkKernel(int n, const Vec<D>* x, const Vec<D>* u, const double* pressure, const ParticleKind* kind,
-                            Containment<D> containment, CheckPartial* partial) {
+                            const int* inputIndex, Containment<D> containment, CheckPartial* partial) {
   const int i = particleIndex();
   if (i >= n) return;
+  const long long input = inputIndex[i];  // "first" is in input order
   bool finite = isfinite(pressure[i]);
   for (int k = 0; k < D; ++k) finite = finite && isfinite(x[i][k]) && isfinite(u[i][k]);
-  CheckPartial q{0.0, 0.0, finite ? LLONG_MAX : i, LLONG_MAX, 0};
+  CheckPartial q{0.0, 0.0, finite ? LLONG_MAX : input, LLONG_MAX, 0};
   if (isFluid(kind[i])) {
     const Placement place = containment.place(x[i]);
-    if (place == Placement::breached) q.firstBreach = i;
+    if (place == Placement::breached) q.firstBreach = input;
     q.outflow = place == Placement::outflow;
     const double s2 = norm2(u[i]);
     q.maxSpeed = sqrt(s2);
@@ -223,14 +224,35 @@ __global__ void removeOutflowKernel(int n, const Vec<D>* x, Containment<D> conta
   pressure[i] = 0.0;
 }
 
+__global__ void identityIndexKernel(int n, int* index) {
+  const int i = particleIndex();
+  if (i < n) index[i] = i;
+}
+
+template <class T>
+__global__ void gatherKernel(int n, const int* from, const T* source, T* target) {
+  const int s = particleIndex();
+  if (s < n) target[s] = source[from[s]];
+}
+
+// buffer = buffer gathered through `from`, by way of scratch (their contents are exchanged).
+template <class T>
+void gather(int n, const int* from, DeviceBuffer<T>& buffer, DeviceBuffer<T>& scratch) {
+  if (buffer.size() != static_cast<std::size_t>(n)) return;  // not used by this case (or no checkpoint yet)
+  scratch.resize(n);
+  gatherKernel<T><<<blocksFor(n), blockSize>>>(n, from, buffer.data(), scratch.data());
+  MPS_KERNEL_CHECK(gatherKernel);
+  buffer.swapContents(scratch);
+}
+
 std::string mebibytes(std::size_t bytes) { return std::to_string(static_cast<long long>(bytes >> 20)) + " MiB"; }
 
 }  // namespace
 
 template <int D>
 CudaBackend<D>::CudaBackend(const MethodParameters<D>& parameters, const StepPlan& plan,
-                            const LinearSolverSettings& solver)
-    : parameters_(parameters), plan_(plan), solver_(solver) {
+                            const LinearSolverSettings& solver, ParticleOrder order)
+    : parameters_(parameters), plan_(plan), order_(order), solver_(solver) {
   if (gpuCount() == 0) throw Error("the GPU backend needs a CUDA GPU, and none is present (use -device cpu)");
 }
 
@@ -245,6 +267,8 @@ std::size_t CudaBackend<D>::estimatedBytes(std::size_t n) const {
   std::size_t perParticle = 5 * vec + 3 * sizeof(double) + sizeof(ParticleKind) + 4 * sizeof(int) +
                             std::max(sizeof(DensityPartial), sizeof(CheckPartial)) + 6 * sizeof(int);
   if (plan_.startOfStepRates) perParticle += 2 * sizeof(double);
+  // Storage by cell: the input indices, the kind scratch and the search's two reordering maps.
+  if (order_ == ParticleOrder::byCell) perParticle += 3 * sizeof(int) + sizeof(ParticleKind);
   if (parameters_.gradient != GradientModel::antisymmetric) perParticle += sizeof(double);
   // Neighbour list (10 % slack) and, for the implicit pressure, the matrix row and the PCG vectors.
   const std::size_t pairs = static_cast<std::size_t>(parameters_.largeLattice.neighbourCount) + 1;
@@ -268,6 +292,9 @@ void CudaBackend<D>::setParticles(const ParticleSet<D>& ps, const GridGeometry<D
   upload(u_, ps.velocity);
   upload(p_, ps.pressure);
   upload(kind_, ps.kind);
+  inputIndex_.resize(n);
+  identityIndexKernel<<<blocksFor(static_cast<int>(n)), blockSize>>>(static_cast<int>(n), inputIndex_.data());
+  MPS_KERNEL_CHECK(identityIndexKernel);
   n_.resize(n);
   fillBytes(n_.data(), 0, n * sizeof(double));
   equation_.resize(n);
@@ -291,20 +318,33 @@ void CudaBackend<D>::setParticles(const ParticleSet<D>& ps, const GridGeometry<D
 template <int D>
 void CudaBackend<D>::getParticles(ParticleSet<D>& ps) {
   const std::size_t n = size();
-  hostStaging_.resize(n * sizeof(Vec<D>));
   ps.position.resize(n);
   ps.velocity.resize(n);
   ps.pressure.resize(n);
   ps.kind.resize(n);
-  auto fetch = [&](void* to, const void* from, std::size_t bytes) {
-    if (bytes == 0) return;
-    copyToHost(hostStaging_.data(), from, bytes);
-    std::memcpy(to, hostStaging_.data(), bytes);
-  };
-  fetch(ps.position.data(), x_.data(), n * sizeof(Vec<D>));
-  fetch(ps.velocity.data(), u_.data(), n * sizeof(Vec<D>));
-  fetch(ps.pressure.data(), p_.data(), n * sizeof(double));
-  fetch(ps.kind.data(), kind_.data(), n * sizeof(ParticleKind));
+  if (n == 0) return;
+  // One pinned staging area for every array, copied in one go, then scattered into input order.
+  const std::size_t vecBytes = n * sizeof(Vec<D>), doubleBytes = n * sizeof(double), intBytes = n * sizeof(int);
+  hostStaging_.resize(2 * vecBytes + doubleBytes + intBytes + n * sizeof(ParticleKind));
+  unsigned char* staging = hostStaging_.data();
+  const auto* x = reinterpret_cast<const Vec<D>*>(staging);
+  const auto* u = reinterpret_cast<const Vec<D>*>(staging + vecBytes);
+  const auto* p = reinterpret_cast<const double*>(staging + 2 * vecBytes);
+  const auto* input = reinterpret_cast<const int*>(staging + 2 * vecBytes + doubleBytes);
+  const auto* kind = reinterpret_cast<const ParticleKind*>(staging + 2 * vecBytes + doubleBytes + intBytes);
+  copyToHostAsync(staging, x_.data(), vecBytes);
+  copyToHostAsync(staging + vecBytes, u_.data(), vecBytes);
+  copyToHostAsync(staging + 2 * vecBytes, p_.data(), doubleBytes);
+  copyToHostAsync(staging + 2 * vecBytes + doubleBytes, inputIndex_.data(), intBytes);
+  copyToHostAsync(staging + 2 * vecBytes + doubleBytes + intBytes, kind_.data(), n * sizeof(ParticleKind));
+  synchronizeDevice();
+  for (std::size_t s = 0; s < n; ++s) {
+    const int i = input[s];
+    ps.position[i] = x[s];
+    ps.velocity[i] = u[s];
+    ps.pressure[i] = p[s];
+    ps.kind[i] = kind[s];
+  }
 }
 
 template <int D>
@@ -323,7 +363,27 @@ void CudaBackend<D>::rollback() {
 
 template <int D>
 void CudaBackend<D>::buildNeighbours() {
-  search_.build(x_.data(), kind_.data(), size(), grid_, parameters_.searchRadius);
+  if (order_ == ParticleOrder::input) {
+    search_.build(x_.data(), kind_.data(), size(), grid_, parameters_.searchRadius);
+    return;
+  }
+  storeByCell();
+  search_.buildSorted(x_.data(), kind_.data(), size(), grid_, parameters_.searchRadius);
+}
+
+// Every array whose contents are read after the next neighbour search: the state, the checkpoint
+// (a rollback restores it in the new order) and the start-of-step rates (ECS). The others (number
+// density, p_hat, equation numbers, velocity changes) are written before they are read in every
+// step, so they serve as the scratch space.
+template <int D>
+void CudaBackend<D>::storeByCell() {
+  const int n = size();
+  search_.sortByCell(x_.data(), kind_.data(), inputIndex_.data(), n, grid_);
+  const int* from = search_.gatherFrom();
+  for (DeviceBuffer<Vec<D>>* v : {&x_, &u_, &xSaved_, &uSaved_}) gather(n, from, *v, velocityChange_);
+  for (DeviceBuffer<double>* v : {&p_, &pSaved_, &nPrev_, &dndtPrev_}) gather(n, from, *v, n_);
+  gather(n, from, kind_, kindScratch_);
+  copyOnDevice(inputIndex_.data(), search_.sortedInputIndex(), n * sizeof(int));
 }
 
 template <int D>
@@ -454,7 +514,8 @@ StateCheck CudaBackend<D>::check(const Containment<D>& containment) {
   const int n = size();
   auto* partial = reinterpret_cast<CheckPartial*>(partials_.data());
   auto* total = reinterpret_cast<CheckPartial*>(reduced_.data());
-  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), containment, partial);
+  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), inputIndex_.data(), containment,
+                                                partial);
   MPS_KERNEL_CHECK(checkKernel);
   MPS_CUB(cubTemp_, "cub::DeviceReduce::Reduce (state check)", [&](void* temp, std::size_t& bytes) {
     return cub::DeviceReduce::Reduce(temp, bytes, partial, total, n, CombineCheck{},
@@ -488,8 +549,8 @@ std::size_t CudaBackend<D>::memoryBytes() const {
   std::size_t bytes = search_.memoryBytes() + solver_.memoryBytes();
   for (const auto* v : {&x_, &u_, &velocityChange_, &xSaved_, &uSaved_}) bytes += v->bytes();
   for (const auto* v : {&p_, &pSaved_, &n_, &nPrev_, &dndtPrev_, &pHat_}) bytes += v->bytes();
-  for (const auto* v : {&equation_, &unknown_, &rowOf_, &rowLength_}) bytes += v->bytes();
-  return bytes + kind_.bytes() + partials_.bytes() + reduced_.bytes() + cubTemp_.bytes();
+  for (const auto* v : {&inputIndex_, &equation_, &unknown_, &rowOf_, &rowLength_}) bytes += v->bytes();
+  return bytes + kind_.bytes() + kindScratch_.bytes() + partials_.bytes() + reduced_.bytes() + cubTemp_.bytes();
 }
 
 template <int D>

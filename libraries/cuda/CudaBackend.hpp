@@ -5,6 +5,13 @@
 // getParticles copies it back (through pinned memory). Arrays exist only for the stages the plan
 // builds (ECS rates, p_hat, neighbour counts). Plain C++ header: device memory is held by the RAII
 // buffers of DeviceBuffer.hpp, the kernels are in CudaBackend.cu.
+//
+// Storage order: by default the particles are stored sorted by cell, re-sorted at every neighbour
+// search (CudaNeighbourSearch.hpp: the order is canonical, a function of the positions alone), so
+// that the neighbours a thread reads lie close in memory; inputIndex_ keeps the way back, and
+// everything handed out (getParticles, the first bad particle of check) is in input order, so that
+// outputs do not depend on the device. ParticleOrder::input keeps the input order instead: then the
+// GPU sums in the CPU's order (the stage-by-stage comparison tests).
 #include "cuda/CudaNeighbourSearch.hpp"
 #include "cuda/CudaPressureSolver.hpp"
 #include "cuda/DeviceBuffer.hpp"
@@ -20,10 +27,13 @@ int gpuCount();
 // The name of device 0 (cudaGetDeviceProperties).
 std::string deviceName();
 
+enum class ParticleOrder { byCell, input };
+
 template <int D>
 class CudaBackend final : public Backend<D> {
  public:
-  CudaBackend(const MethodParameters<D>& parameters, const StepPlan& plan, const LinearSolverSettings& solver);
+  CudaBackend(const MethodParameters<D>& parameters, const StepPlan& plan, const LinearSolverSettings& solver,
+              ParticleOrder order = ParticleOrder::byCell);
 
   std::string name() const override;
   void setParticles(const ParticleSet<D>& particles, const GridGeometry<D>& grid) override;
@@ -44,7 +54,8 @@ class CudaBackend final : public Backend<D> {
   void synchronize() override;
   std::size_t memoryBytes() const override;
 
-  // For tests: host copies of the state of the last stages (same layout as the CPU backend's).
+  // For tests: host copies of the state of the last stages, in storage order (the CPU backend's layout
+  // with ParticleOrder::input).
   struct HostCsr {
     std::vector<int> offset, index;
     std::vector<double> value;
@@ -60,9 +71,11 @@ class CudaBackend final : public Backend<D> {
 
  private:
   int size() const { return static_cast<int>(x_.size()); }
+  void storeByCell();  // sorts by cell and gathers every array whose contents outlive a stage
 
   MethodParameters<D> parameters_;
   StepPlan plan_;
+  ParticleOrder order_;
   GridGeometry<D> grid_;
   CudaNeighbourSearch<D> search_;
   CudaPressureSolver solver_;
@@ -73,9 +86,9 @@ class CudaBackend final : public Backend<D> {
   DeviceBuffer<double> p_{"pressures"}, pSaved_{"checkpoint pressures"}, n_{"number densities"},
       nPrev_{"start-of-step number densities (ECS)"}, dndtPrev_{"start-of-step number-density rates (ECS)"},
       pHat_{"p_hat (standard/CMPS gradient)"};
-  DeviceBuffer<ParticleKind> kind_{"kinds"};
-  DeviceBuffer<int> equation_{"equation numbers"}, unknown_{"unknown flags"}, rowOf_{"row particles"},
-      rowLength_{"pressure row lengths"};
+  DeviceBuffer<ParticleKind> kind_{"kinds"}, kindScratch_{"kinds (reordering)"};
+  DeviceBuffer<int> inputIndex_{"input indices"}, equation_{"equation numbers"}, unknown_{"unknown flags"},
+      rowOf_{"row particles"}, rowLength_{"pressure row lengths"};
   DeviceBuffer<unsigned char> partials_{"reduction inputs"}, reduced_{"reduction results"},
       cubTemp_{"CUB temporary storage"};
   PinnedBuffer<unsigned char> hostStaging_{"pinned host staging"};

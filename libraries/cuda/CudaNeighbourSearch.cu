@@ -15,6 +15,22 @@ __global__ void cellKeyKernel(int n, const Vec<D>* x, const ParticleKind* kind, 
   if (i < n) keys[i] = inNeighbourGrid(kind[i]) ? grid.keyOf(x[i]) : grid.totalCells();
 }
 
+// keys and storedAt indexed by input index, so that the stable sort breaks ties by input index.
+template <int D>
+__global__ void inputOrderKeyKernel(int n, const Vec<D>* x, const ParticleKind* kind, const int* inputIndex,
+                                    GridGeometry<D> grid, int* keys, int* storedAt) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const int input = inputIndex[i];
+  keys[input] = inNeighbourGrid(kind[i]) ? grid.keyOf(x[i]) : grid.totalCells();
+  storedAt[input] = i;
+}
+
+__global__ void gatherSourceKernel(int n, const int* sortedInput, const int* storedAt, int* gatherFrom) {
+  const int s = blockIdx.x * blockDim.x + threadIdx.x;
+  if (s < n) gatherFrom[s] = storedAt[sortedInput[s]];
+}
+
 __global__ void identityKernel(int n, int* index) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) index[i] = i;
@@ -70,35 +86,64 @@ int bitsFor(int values) {
 }  // namespace
 
 template <int D>
-void CudaNeighbourSearch<D>::build(const Vec<D>* x, const ParticleKind* kind, int n, const GridGeometry<D>& grid,
-                                   double radius) {
-  const int cells = grid.totalCells();
+void CudaNeighbourSearch<D>::sortKeys(int n, const GridGeometry<D>& grid) {
   if (identity_.size() != static_cast<std::size_t>(n)) {
     identity_.resize(n);
     identityKernel<<<blocksFor(n), blockSize>>>(n, identity_.data());
     MPS_KERNEL_CHECK(identityKernel);
   }
-  keys_.resize(n);
   sortedKeys_.resize(n);
   sorted_.resize(n);
-  cellStart_.resize(cells);
-  cellEnd_.resize(cells);
-  counts_.resize(n + 1);
-  offset_.resize(n + 1);
-
-  cellKeyKernel<D><<<blocksFor(n), blockSize>>>(n, x, kind, grid, keys_.data());
-  MPS_KERNEL_CHECK(cellKeyKernel);
-  // Radix sort is stable: particles stay ascending within a cell, as after the CPU's counting sort.
-  const int endBit = bitsFor(cells + 1);
+  // Radix sort is stable: equal keys keep the order of the values, ascending.
+  const int endBit = bitsFor(grid.totalCells() + 1);
   MPS_CUB(cubTemp_, "cub::DeviceRadixSort::SortPairs", [&](void* temp, std::size_t& bytes) {
     return cub::DeviceRadixSort::SortPairs(temp, bytes, keys_.data(), sortedKeys_.data(), identity_.data(),
                                            sorted_.data(), n, 0, endBit);
   });
+}
+
+template <int D>
+void CudaNeighbourSearch<D>::build(const Vec<D>* x, const ParticleKind* kind, int n, const GridGeometry<D>& grid,
+                                   double radius) {
+  keys_.resize(n);
+  cellKeyKernel<D><<<blocksFor(n), blockSize>>>(n, x, kind, grid, keys_.data());
+  MPS_KERNEL_CHECK(cellKeyKernel);
+  sortKeys(n, grid);  // particles stay ascending within a cell, as after the CPU's counting sort
+  buildList(x, kind, n, grid, radius, sorted_.data());
+}
+
+template <int D>
+void CudaNeighbourSearch<D>::sortByCell(const Vec<D>* x, const ParticleKind* kind, const int* inputIndex, int n,
+                                        const GridGeometry<D>& grid) {
+  keys_.resize(n);
+  storedAt_.resize(n);
+  gatherFrom_.resize(n);
+  inputOrderKeyKernel<D><<<blocksFor(n), blockSize>>>(n, x, kind, inputIndex, grid, keys_.data(), storedAt_.data());
+  MPS_KERNEL_CHECK(inputOrderKeyKernel);
+  sortKeys(n, grid);  // sorted_: input indices by cell, ascending within a cell
+  gatherSourceKernel<<<blocksFor(n), blockSize>>>(n, sorted_.data(), storedAt_.data(), gatherFrom_.data());
+  MPS_KERNEL_CHECK(gatherSourceKernel);
+}
+
+template <int D>
+void CudaNeighbourSearch<D>::buildSorted(const Vec<D>* x, const ParticleKind* kind, int n, const GridGeometry<D>& grid,
+                                         double radius) {
+  buildList(x, kind, n, grid, radius, identity_.data());  // sortedKeys_ now describes the stored order itself
+}
+
+template <int D>
+void CudaNeighbourSearch<D>::buildList(const Vec<D>* x, const ParticleKind* kind, int n, const GridGeometry<D>& grid,
+                                       double radius, const int* sorted) {
+  const int cells = grid.totalCells();
+  cellStart_.resize(cells);
+  cellEnd_.resize(cells);
+  counts_.resize(n + 1);
+  offset_.resize(n + 1);
   fillBytes(cellStart_.data(), 0xff, cells * sizeof(int));  // -1: empty cell
   cellBoundsKernel<<<blocksFor(n), blockSize>>>(n, cells, sortedKeys_.data(), cellStart_.data(), cellEnd_.data());
   MPS_KERNEL_CHECK(cellBoundsKernel);
 
-  const CellIndex<D> index{grid, cellStart_.data(), cellEnd_.data(), sorted_.data()};
+  const CellIndex<D> index{grid, cellStart_.data(), cellEnd_.data(), sorted};
   countKernel<D><<<blocksFor(n + 1), blockSize>>>(n, x, kind, index, radius, counts_.data());
   MPS_KERNEL_CHECK(countKernel);
   MPS_CUB(cubTemp_, "cub::DeviceScan::ExclusiveSum (neighbour counts)", [&](void* temp, std::size_t& bytes) {
@@ -115,8 +160,9 @@ void CudaNeighbourSearch<D>::build(const Vec<D>* x, const ParticleKind* kind, in
 
 template <int D>
 std::size_t CudaNeighbourSearch<D>::memoryBytes() const {
-  return keys_.bytes() + sortedKeys_.bytes() + identity_.bytes() + sorted_.bytes() + cellStart_.bytes() +
-         cellEnd_.bytes() + counts_.bytes() + offset_.bytes() + index_.bytes() + cubTemp_.bytes();
+  return keys_.bytes() + sortedKeys_.bytes() + identity_.bytes() + sorted_.bytes() + storedAt_.bytes() +
+         gatherFrom_.bytes() + cellStart_.bytes() + cellEnd_.bytes() + counts_.bytes() + offset_.bytes() +
+         index_.bytes() + cubTemp_.bytes();
 }
 
 template class CudaNeighbourSearch<2>;

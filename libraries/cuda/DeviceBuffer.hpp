@@ -17,6 +17,8 @@ void* pinnedAllocate(std::size_t bytes, const std::string& what);
 void pinnedFree(void* pointer) noexcept;
 void copyToDevice(void* device, const void* host, std::size_t bytes);
 void copyToHost(void* host, const void* device, std::size_t bytes);
+// Queued behind the work before it; the host memory must be pinned, and is valid after synchronizeDevice.
+void copyToHostAsync(void* pinnedHost, const void* device, std::size_t bytes);
 void copyOnDevice(void* to, const void* from, std::size_t bytes);
 void fillBytes(void* device, int value, std::size_t bytes);  // cudaMemsetAsync
 void synchronizeDevice();
@@ -45,6 +47,12 @@ class OwnedMemory {
       capacity_ = n;
     }
     size_ = n;
+  }
+  // Exchanges the contents with another buffer of the same type (each keeps its name).
+  void swapContents(OwnedMemory& o) noexcept {
+    std::swap(data_, o.data_);
+    std::swap(size_, o.size_);
+    std::swap(capacity_, o.capacity_);
   }
   void release() {
     Free(data_);

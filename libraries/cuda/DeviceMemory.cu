@@ -89,6 +89,10 @@ void copyToHost(void* host, const void* device, std::size_t bytes) {
   MPS_CUDA_CHECK(cudaMemcpy(host, device, bytes, cudaMemcpyDeviceToHost));
 }
 
+void copyToHostAsync(void* pinnedHost, const void* device, std::size_t bytes) {
+  MPS_CUDA_CHECK(cudaMemcpyAsync(pinnedHost, device, bytes, cudaMemcpyDeviceToHost));
+}
+
 void copyOnDevice(void* to, const void* from, std::size_t bytes) {
   MPS_CUDA_CHECK(cudaMemcpyAsync(to, from, bytes, cudaMemcpyDeviceToDevice));
 }

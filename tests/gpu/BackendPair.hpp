@@ -75,7 +75,7 @@ struct BackendPair {
         plan(makeStepPlan(s, particles.count(ParticleKind::wall), particles.count(ParticleKind::dummy))),
         domain(bench::damBreakDomain(particles, parameters.searchRadius)),
         cpu(parameters, plan, s.linearSolver),
-        gpu(parameters, plan, s.linearSolver) {
+        gpu(parameters, plan, s.linearSolver, cuda::ParticleOrder::input) {
     cpu.setParticles(particles, domain.grid);
     gpu.setParticles(particles, domain.grid);
   }

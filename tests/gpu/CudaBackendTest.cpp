@@ -4,6 +4,7 @@
 // into fused multiply-adds, the reductions sum in another order) and where the two PCG solves stop
 // at different iterates within their tolerance. The tolerances below say which applies.
 #include "BackendPair.hpp"
+#include "CloseTo.hpp"
 #include "mps/StepSequence.hpp"
 
 #include <catch2/catch.hpp>
@@ -19,40 +20,6 @@ using namespace mps::test;
 namespace {
 
 constexpr double dt = 1e-3;
-
-double maxAbs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::fabs(x));
-  return m;
-}
-
-// max_i |gpu_i - cpu_i| <= relative * max_i |cpu_i|, reporting the worst entry when it fails.
-void requireClose(const std::vector<double>& gpu, const std::vector<double>& cpu, double relative,
-                  const std::string& what) {
-  REQUIRE(gpu.size() == cpu.size());
-  const double scale = maxAbs(cpu);
-  std::size_t worst = 0;
-  double worstDifference = 0.0;
-  for (std::size_t i = 0; i < cpu.size(); ++i) {
-    const double d = std::fabs(gpu[i] - cpu[i]);
-    if (!(d <= worstDifference)) {
-      worstDifference = d;
-      worst = i;
-    }
-  }
-  INFO(what << ": worst entry " << worst << " gpu " << (gpu.empty() ? 0.0 : gpu[worst]) << " cpu "
-            << (cpu.empty() ? 0.0 : cpu[worst]) << ", difference " << worstDifference << ", scale " << scale);
-  REQUIRE(worstDifference <= relative * scale);
-}
-
-template <int D>
-std::vector<double> flatten(const std::vector<Vec<D>>& v) {
-  std::vector<double> out;
-  out.reserve(v.size() * D);
-  for (const auto& x : v)
-    for (int k = 0; k < D; ++k) out.push_back(x[k]);
-  return out;
-}
 
 template <int D>
 void requireSameNeighbours(BackendPair<D>& b) {
