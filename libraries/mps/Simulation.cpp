@@ -3,6 +3,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/TimeDirectories.hpp"
+#include "mps/BackgroundWriter.hpp"
 #include "mps/Containment.hpp"
 #include "mps/MethodParameters.hpp"
 #include "mps/StepSequence.hpp"
@@ -264,12 +265,16 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
       2.0 * availableEnergy(particles, parameters.g) +
       0.5 * static_cast<double>(particles.count(ParticleKind::fluid)) * std::pow(0.1 * settings.spacing / rc.maxDeltaT, 2);
 
+  // The fields are copied off the backend here; the files are written while the next steps run.
   const WriteOptions writeOptions{rc.writeFormat, rc.writePrecision, ""};
+  BackgroundWriter writer;
   auto writeTime = [&](double time, long idx, double nextDt) {
     backend->getParticles(particles);
     WriteOptions options = writeOptions;
     options.location = timeName(time, rc.timePrecision);
-    writeTimeDirectory(caseDir, options.location, particleFields<D>(particles), options, UniformTime{time, idx, nextDt});
+    writer.start([&caseDir, options, fields = particleFields<D>(particles), uniform = UniformTime{time, idx, nextDt}] {
+      writeTimeDirectory(caseDir, options.location, fields, options, uniform);
+    });
   };
 
   PhaseTimer timer;
@@ -325,6 +330,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
     if (!failure.empty()) {
       backend->rollback();
       writeTime(t, index, dt);
+      writer.wait();
       throw Error("diverged at step " + std::to_string(index + 1) + " (Time = " + timeName(tNew, rc.timePrecision) +
                   "): " + failure + ". The last good time " + timeName(t, rc.timePrecision) + " was written.");
     }
@@ -346,6 +352,7 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
     log << "ExecutionTime = " << seconds(static_cast<double>(std::clock()) / CLOCKS_PER_SEC)
         << " s  ClockTime = " << std::llround(wall) << " s\n\n";
   }
+  timer.time("output", sync, [&] { writer.wait(); });
   summary.endTime = t;
   summary.memoryBytes = backend->memoryBytes();
   summary.phases = timer.phases();
