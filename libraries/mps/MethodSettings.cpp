@@ -86,9 +86,9 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   const Dictionary collision = schemes.subDictOrEmpty("collision");
   collision.warnUnknown({"model", "distance", "restitution"}, log);
   s.collision = collisionChoice.read(collision, "model", s.collision);
-  s.collisionDistance = checkedNumber(collision, "distance", 0.5, [](double v) { return v > 0.0 && v < 1.0; },
+  s.collisionDistance = checkedNumber(collision, "distance", s.collisionDistance, [](double v) { return v > 0.0 && v < 1.0; },
                                       "in (0, 1) (in units of l0)");
-  s.restitution = checkedNumber(collision, "restitution", 0.2, [](double v) { return v >= 0.0 && v <= 1.0; },
+  s.restitution = checkedNumber(collision, "restitution", s.restitution, [](double v) { return v >= 0.0 && v <= 1.0; },
                                 "in [0, 1]");
   s.clampNegativePressure = schemes.getWordOrDefault("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
   s.hydrostaticDummies =

@@ -28,7 +28,7 @@
 //                                        // dt = 1 ms and takes its hydrostatic support away every step
 //                                        // (a 10 m column swung -35 .. +32 %; with 1e-11: within 1 % for 0.45 s)
 //   freeSurface { beta 0.97; neighbourCountRule off; neighbourCountRatio 0.85; }
-//   collision { model none; distance 0.5; restitution 0.2; }   // model none | Lee2011
+//   collision { model none; distance 0.7; restitution 0.2; }   // model none | Lee2011
 //   negativePressure     clamp;      // clamp | keep
 //   dummyPressure        hydrostatic; // none (dummies left out) | hydrostatic (p_i + rho g.r_ij, [PM])
 //   weaklyCompressible { soundSpeed 20; exponent 7; }           // pressure weaklyCompressible only
@@ -86,7 +86,13 @@ struct MethodSettings {
   bool neighbourCountRule = false;
   double neighbourCountRatio = 0.85;
   CollisionModel collision = CollisionModel::none;
-  double collisionDistance = 0.5;
+  // In l0. The implementations mps-equations.md section 5 cites use 0.5 or 0.85. Measured (session 3):
+  // with 0.5 a droplet thrown at a wall gets within 0.5-0.7 l0 of its wall particles before the
+  // collision acts, their number density and so their pressure shoot up, and the pressure throws it
+  // back at 10 m/s (stability impactWall, full version: diverged at 0.89 s; it completes with 0.7 and
+  // 0.85). On damBreak2D (a/l0 = 20) the front after the best shift is 0.035 / 0.036 / 0.035 / 0.046
+  // with 0.5 / 0.6 / 0.7 / 0.85: 0.85 takes more energy out of the front. Hence 0.7.
+  double collisionDistance = 0.7;
   double restitution = 0.2;
   bool clampNegativePressure = true;
   bool hydrostaticDummies = true;

@@ -57,7 +57,8 @@ std::pair<Vec<D>, Vec<D>> boundingBox(const ParticleSet<D>& ps) {
 }
 
 // The speed a fall can give: the fastest start speed plus a fall from the top of the fluid to the
-// lowest particle of the case, |u| = sqrt(u0^2 + 2 g dh). Pressure can push a particle faster (the
+// lowest point fluid can reach (the lowest fluid or inner-wall particle; fluid does not get among the
+// dummies), |u| = sqrt(u0^2 + 2 g dh). Pressure can push a particle faster (the
 // ideal dam-break front runs at sqrt(2) times this), hence the factor 3 where it is used. Like the
 // energy bound, it is taken from the time the run starts from.
 template <int D>
@@ -65,7 +66,7 @@ double fallSpeed(const ParticleSet<D>& ps, const Vec<D>& g) {
   const double gmag = norm(g);
   double lowest = std::numeric_limits<double>::max(), top = -lowest, start2 = 0.0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (isOutflow(ps.kind[i])) continue;
+    if (!carriesPressure(ps.kind[i])) continue;  // fluid and inner walls
     const double h = gmag > 0.0 ? -dot(ps.position[i], g) / gmag : 0.0;
     lowest = std::min(lowest, h);
     if (!isFluid(ps.kind[i])) continue;
@@ -245,8 +246,9 @@ RunSummary runSimulation(const std::filesystem::path& caseDir, const BackendFact
   printStepPlan(plan, log);
 
   // A particle three times faster than any fall in the case could make it is a blow-up the energy
-  // bound misses when few particles take part (the slack term as in the energy limit).
-  const double speedLimit = 3.0 * fallSpeed(particles, parameters.g) + 0.1 * settings.spacing / rc.maxDeltaT;
+  // bound misses when few particles take part; at least 0.1 l0 per step, for a fluid with nothing to
+  // fall (as the slack of the energy limit).
+  const double speedLimit = std::max(3.0 * fallSpeed(particles, parameters.g), 0.1 * settings.spacing / rc.maxDeltaT);
   const auto [boxMin, boxMax] = domainBox<D>(caseDir, particles, settings.spacing, parameters.g, speedLimit);
   const GridGeometry<D> grid = gridFor<D>(boxMin, boxMax, parameters.searchRadius);
   const Containment<D> bounds = containment<D>(particles, parameters.g, boxMin, boxMax);
