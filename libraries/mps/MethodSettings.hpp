@@ -28,7 +28,7 @@
 //                                        // dt = 1 ms and takes its hydrostatic support away every step
 //                                        // (a 10 m column swung -35 .. +32 %; with 1e-11: within 1 % for 0.45 s)
 //   freeSurface { beta 0.97; neighbourCountRule off; neighbourCountRatio 0.85; }
-//   collision { model none; distance 0.7; restitution 0.2; }   // model none | Lee2011
+//   collision { model none; distance 0.85; restitution 0.2; }  // model none | Lee2011
 //   negativePressure     clamp;      // clamp | keep
 //   dummyPressure        hydrostatic; // none (dummies left out) | hydrostatic (p_i + rho g.r_ij, [PM])
 //   weaklyCompressible { soundSpeed 20; exponent 7; }           // pressure weaklyCompressible only
@@ -86,13 +86,14 @@ struct MethodSettings {
   bool neighbourCountRule = false;
   double neighbourCountRatio = 0.85;
   CollisionModel collision = CollisionModel::none;
-  // In l0. The implementations mps-equations.md section 5 cites use 0.5 or 0.85. Measured (session 3):
-  // with 0.5 a droplet thrown at a wall gets within 0.5-0.7 l0 of its wall particles before the
-  // collision acts, their number density and so their pressure shoot up, and the pressure throws it
-  // back at 10 m/s (stability impactWall, full version: diverged at 0.89 s; it completes with 0.7 and
-  // 0.85). On damBreak2D (a/l0 = 20) the front after the best shift is 0.035 / 0.036 / 0.035 / 0.046
-  // with 0.5 / 0.6 / 0.7 / 0.85: 0.85 takes more energy out of the front. Hence 0.7.
-  double collisionDistance = 0.7;
+  // In l0. The implementations mps-equations.md section 5 cites use 0.5 or 0.85. It must exceed
+  // l0/sqrt(2): a particle slipping through a 3D wall layer passes the middle of four wall particles,
+  // 0.707 l0 from each (stability damBreak3D, full version, with 0.7: a particle 0.7072 l0 from four
+  // wall particles went through at 0.69 s). And with 0.5 a droplet thrown at a wall gets so close to
+  // its wall particles before the collision acts that their pressure throws it back at 10 m/s
+  // (impactWall, full version, at 0.89 s). The price, on damBreak2D (a/l0 = 20): the front after the
+  // best time shift is 0.046 against 0.035 with 0.5 (the raw front 0.293 against 0.334).
+  double collisionDistance = 0.85;
   double restitution = 0.2;
   bool clampNegativePressure = true;
   bool hydrostaticDummies = true;
