@@ -267,8 +267,9 @@ std::size_t CudaBackend<D>::estimatedBytes(std::size_t n) const {
   std::size_t perParticle = 5 * vec + 3 * sizeof(double) + sizeof(ParticleKind) + 4 * sizeof(int) +
                             std::max(sizeof(DensityPartial), sizeof(CheckPartial)) + 6 * sizeof(int);
   if (plan_.startOfStepRates) perParticle += 2 * sizeof(double);
-  // Storage by cell: the input indices, the kind scratch and the search's two reordering maps.
-  if (order_ == ParticleOrder::byCell) perParticle += 3 * sizeof(int) + sizeof(ParticleKind);
+  // The input indices; storage by cell adds the kind scratch and the search's two reordering maps.
+  perParticle += sizeof(int);
+  if (order_ == ParticleOrder::byCell) perParticle += 2 * sizeof(int) + sizeof(ParticleKind);
   if (parameters_.gradient != GradientModel::antisymmetric) perParticle += sizeof(double);
   // Neighbour list (10 % slack) and, for the implicit pressure, the matrix row and the PCG vectors.
   const std::size_t pairs = static_cast<std::size_t>(parameters_.largeLattice.neighbourCount) + 1;
@@ -293,8 +294,10 @@ void CudaBackend<D>::setParticles(const ParticleSet<D>& ps, const GridGeometry<D
   upload(p_, ps.pressure);
   upload(kind_, ps.kind);
   inputIndex_.resize(n);
-  identityIndexKernel<<<blocksFor(static_cast<int>(n)), blockSize>>>(static_cast<int>(n), inputIndex_.data());
-  MPS_KERNEL_CHECK(identityIndexKernel);
+  if (n > 0) {
+    identityIndexKernel<<<blocksFor(static_cast<int>(n)), blockSize>>>(static_cast<int>(n), inputIndex_.data());
+    MPS_KERNEL_CHECK(identityIndexKernel);
+  }
   n_.resize(n);
   fillBytes(n_.data(), 0, n * sizeof(double));
   equation_.resize(n);
@@ -514,8 +517,8 @@ StateCheck CudaBackend<D>::check(const Containment<D>& containment) {
   const int n = size();
   auto* partial = reinterpret_cast<CheckPartial*>(partials_.data());
   auto* total = reinterpret_cast<CheckPartial*>(reduced_.data());
-  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), inputIndex_.data(), containment,
-                                                partial);
+  checkKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), u_.data(), p_.data(), kind_.data(), inputIndex_.data(),
+                                             containment, partial);
   MPS_KERNEL_CHECK(checkKernel);
   MPS_CUB(cubTemp_, "cub::DeviceReduce::Reduce (state check)", [&](void* temp, std::size_t& bytes) {
     return cub::DeviceReduce::Reduce(temp, bytes, partial, total, n, CombineCheck{},

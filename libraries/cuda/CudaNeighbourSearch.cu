@@ -54,7 +54,8 @@ __global__ void countKernel(int n, const Vec<D>* x, const ParticleKind* kind, Ce
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i > n) return;
   int count = 0;
-  if (i < n && carriesPressure(kind[i])) forEachNearby<D>(i, x, cells, radius, [&count](int, const Vec<D>&) { ++count; });
+  if (i < n && carriesPressure(kind[i]))
+    forEachNearby<D>(i, x, cells, radius, [&count](int, const Vec<D>&) { ++count; });
   counts[i] = count;
 }
 

@@ -259,4 +259,11 @@ TEST_CASE("the GPU backend holds device memory within its own estimate", "[gpu][
   const std::size_t held = b.gpu.memoryBytes();
   REQUIRE(held > b.particles.size() * 2 * sizeof(Vec<3>));
   REQUIRE(held < 2 * b.gpu.estimatedBytes(b.particles.size()));
+  // Stored by cell (the solver's default), with its reordering buffers.
+  cuda::CudaBackend<3> byCell(b.parameters, b.plan, comparisonSchemes(3, 0.01).front().settings.linearSolver);
+  byCell.setParticles(b.particles, b.domain.grid);
+  byCell.checkpoint();
+  runStep<3>(byCell, b.plan, dt, timer);
+  REQUIRE(byCell.memoryBytes() > held);
+  REQUIRE(byCell.memoryBytes() < 2 * byCell.estimatedBytes(b.particles.size()));
 }
