@@ -114,7 +114,8 @@ std::pair<Vec<D>, Vec<D>> domainBox(const std::filesystem::path& caseDir, const 
 // inner wall layer on every side the start fluid lies within, except the side gravity points away
 // from (an open top may splash), and the domain elsewhere; and the rim, the top of the walls.
 template <int D>
-Containment<D> containment(const ParticleSet<D>& ps, const Vec<D>& g, const Vec<D>& domainMin, const Vec<D>& domainMax) {
+Containment<D> containment(const ParticleSet<D>& ps, const Vec<D>& g, const Vec<D>& domainMin,
+                           const Vec<D>& domainMax) {
   Vec<D> wallLo = domainMax, wallHi = domainMin, fluidLo = domainMax, fluidHi = domainMin;
   Containment<D> c;
   c.domainMin = c.walledMin = domainMin;
