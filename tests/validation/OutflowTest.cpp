@@ -1,8 +1,9 @@
-// Outflow (Containment.hpp) through a whole run: a block of water with no walls falls out of the
-// domain (the particles' bounding box grown by its own size). Every particle must flow out, not be
-// lost or diagnosed: the run reaches endTime, says so in the log's count, and writes them as outflow
-// particles (kind 3) at rest below where they started; a restart from such a time folder carries
-// them along untouched.
+// Outflow (Containment.hpp) through whole runs. A block of water with no walls falls out of the
+// domain (the particles' bounding box grown by its own size): every particle must flow out, not be
+// lost or diagnosed; the run reaches endTime, counts them, and writes them as outflow particles
+// (kind 3) at rest below where they started; a restart from such a time folder carries them along
+// untouched. And the dam break in a tank as high as the column: the run-up on the far wall goes over
+// its top, and what goes over flows out beyond the wall, while the rest stays inside.
 #include "CaseRun.hpp"
 #include "core/TimeDirectories.hpp"
 #include "particles/ParticleFields.hpp"
@@ -10,6 +11,8 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <sstream>
+#include <string>
 
 using namespace mps;
 
@@ -45,5 +48,42 @@ TEST_CASE("water falling out of a wall-less domain flows out, and a restart carr
   for (std::size_t i = 0; i < after.size(); ++i) {
     CHECK(after.position[i][0] == last.position[i][0]);
     CHECK(after.position[i][1] == last.position[i][1]);
+  }
+}
+
+TEST_CASE("the dam break's run-up over a low far wall flows out beyond it, the rest stays in the tank",
+          "[validation][outflow]") {
+  const auto dir = test::scratchCopy("damBreak2D", "outflowOverWall");
+  // The inner wall layer's centres lie l0/2 behind the tank's faces: that is where fluid may go.
+  const double a = 0.146, l0 = 0.0073, wallTop = 0.292, farWall = 4 * a + l0 / 2;
+  {  // the tank as high as the water column (the tutorial's is 1.5 times higher)
+    const auto file = dir / "system" / "blockParticlesDict";
+    std::stringstream text;
+    text << std::ifstream(file).rdbuf();
+    const std::string tall = "max         (0.584 0.438);";
+    std::string dict = text.str();
+    REQUIRE(dict.find(tall) != std::string::npos);
+    dict.replace(dict.find(tall), tall.size(), "max         (0.584 0.292);");
+    std::ofstream(file) << dict;
+  }
+  test::setEntries(dir / "system" / "controlDict", {{"endTime", "0.6"}, {"writeInterval", "0.05"}});
+  const RunSummary run = test::runOnCpu<2>(dir);
+  CHECK(run.endTime == Approx(0.6));
+  INFO(run.outflow << " particles flowed out");
+  CHECK(run.outflow > 0);
+  CHECK(run.outflow < 80);  // a splash, not the body of water (800 particles)
+
+  const ParticleSet<2> last = readParticles<2>(dir / listTimes(dir).back().name);
+  CHECK(static_cast<long>(last.count(ParticleKind::outflow)) == run.outflow);
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    INFO("particle " << last.id[i] << " at (" << last.position[i][0] << " " << last.position[i][1] << ")");
+    if (isOutflow(last.kind[i])) {
+      CHECK(last.position[i][0] > farWall);  // left over the far wall ...
+      CHECK(last.position[i][1] > wallTop - l0 / 2);  // ... above its top wall particle
+    } else if (isFluid(last.kind[i])) {
+      CHECK(last.position[i][0] > -l0 / 2);
+      CHECK(last.position[i][0] < farWall);
+      CHECK(last.position[i][1] > -l0 / 2);
+    }
   }
 }
