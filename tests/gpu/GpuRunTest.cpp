@@ -1,6 +1,7 @@
 // Whole runs on the GPU (the solver's time loop over the CUDA backend), against the CPU: the
-// damBreak2D tutorial end to end, compared through sampleFront, and a restart on the GPU. The
+// damBreak2D tutorial end to end, compared through sampleFront, a restart on the GPU, and outflow. The
 // tutorials come from $MPS_SOURCE_DIR when set (the GPU machine's copy of the tree).
+#include "../validation/OutflowCheck.hpp"
 #include "../validation/RestartCheck.hpp"
 #include "cuda/CudaBackend.hpp"
 #include "sampling/FrontError.hpp"
@@ -68,4 +69,13 @@ TEST_CASE("the damBreak2D tutorial on the GPU gives the CPU's sampleFront curve 
 
 TEST_CASE("a restart on the GPU continues exactly like the uninterrupted GPU run", "[gpu][run][restart]") {
   test::checkRestartContinuesExactly(gpuBackend(), "gpuRestart");
+}
+
+TEST_CASE("on the GPU, water falling out of a wall-less domain flows out, and a restart carries it",
+          "[gpu][run][outflow]") {
+  test::checkFallingBlockFlowsOut(gpuBackend(), "gpuOutflow");
+}
+
+TEST_CASE("on the GPU, the dam break's run-up over a low far wall flows out beyond it", "[gpu][run][outflow]") {
+  test::checkRunUpFlowsOverLowWall(gpuBackend(), "gpuOutflowOverWall");
 }
