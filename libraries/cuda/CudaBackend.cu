@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <climits>
-#include <cstring>
 
 namespace mps::cuda {
 
@@ -224,11 +223,6 @@ __global__ void removeOutflowKernel(int n, const Vec<D>* x, Containment<D> conta
   pressure[i] = 0.0;
 }
 
-__global__ void identityIndexKernel(int n, int* index) {
-  const int i = particleIndex();
-  if (i < n) index[i] = i;
-}
-
 template <class T>
 __global__ void gatherKernel(int n, const int* from, const T* source, T* target) {
   const int s = particleIndex();
@@ -294,10 +288,7 @@ void CudaBackend<D>::setParticles(const ParticleSet<D>& ps, const GridGeometry<D
   upload(p_, ps.pressure);
   upload(kind_, ps.kind);
   inputIndex_.resize(n);
-  if (n > 0) {
-    identityIndexKernel<<<blocksFor(static_cast<int>(n)), blockSize>>>(static_cast<int>(n), inputIndex_.data());
-    MPS_KERNEL_CHECK(identityIndexKernel);
-  }
+  fillIdentity(inputIndex_.data(), static_cast<int>(n));
   n_.resize(n);
   fillBytes(n_.data(), 0, n * sizeof(double));
   equation_.resize(n);

@@ -31,11 +31,6 @@ __global__ void gatherSourceKernel(int n, const int* sortedInput, const int* sto
   if (s < n) gatherFrom[s] = storedAt[sortedInput[s]];
 }
 
-__global__ void identityKernel(int n, int* index) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < n) index[i] = i;
-}
-
 // A cell starts where the sorted key differs from the one before, and ends where it differs from
 // the one after.
 __global__ void cellBoundsKernel(int n, int cells, const int* sortedKeys, int* cellStart, int* cellEnd) {
@@ -90,8 +85,7 @@ template <int D>
 void CudaNeighbourSearch<D>::sortKeys(int n, const GridGeometry<D>& grid) {
   if (identity_.size() != static_cast<std::size_t>(n)) {
     identity_.resize(n);
-    identityKernel<<<blocksFor(n), blockSize>>>(n, identity_.data());
-    MPS_KERNEL_CHECK(identityKernel);
+    fillIdentity(identity_.data(), n);
   }
   sortedKeys_.resize(n);
   sorted_.resize(n);

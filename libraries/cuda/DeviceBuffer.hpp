@@ -21,6 +21,7 @@ void copyToHost(void* host, const void* device, std::size_t bytes);
 void copyToHostAsync(void* pinnedHost, const void* device, std::size_t bytes);
 void copyOnDevice(void* to, const void* from, std::size_t bytes);
 void fillBytes(void* device, int value, std::size_t bytes);  // cudaMemsetAsync
+void fillIdentity(int* device, int n);                        // device[i] = i
 void synchronizeDevice();
 // Free and total device memory (cudaMemGetInfo), in bytes.
 std::pair<std::size_t, std::size_t> deviceMemoryInfo();

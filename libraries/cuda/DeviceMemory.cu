@@ -99,6 +99,19 @@ void copyOnDevice(void* to, const void* from, std::size_t bytes) {
 
 void fillBytes(void* device, int value, std::size_t bytes) { MPS_CUDA_CHECK(cudaMemsetAsync(device, value, bytes)); }
 
+namespace {
+__global__ void identityKernel(int n, int* index) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) index[i] = i;
+}
+}  // namespace
+
+void fillIdentity(int* device, int n) {
+  if (n <= 0) return;
+  identityKernel<<<blocksFor(n), blockSize>>>(n, device);
+  MPS_KERNEL_CHECK(identityKernel);
+}
+
 void synchronizeDevice() { MPS_CUDA_CHECK(cudaDeviceSynchronize()); }
 
 }  // namespace mps::cuda
