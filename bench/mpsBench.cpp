@@ -8,7 +8,7 @@
 // Series (l0 = 0.01 m, dt = 1e-3 s fixed, defaults of MethodSettings.hpp, rho 1000, nu 1e-6):
 //   paper  the paper's 2D dam breaks: water column L = H = 0.3 .. 0.7 m on a floor of 4L
 //   2d     2D size series, L = H = 1 .. 8 m (10 k .. 640 k fluid particles)
-//   3d     3D size series, L = H = 0.2 .. 1.3 m, depth L/2 (4 k .. 1.1 M fluid particles)
+//   3d     3D size series, L = H = 0.2 .. 1.3 m, depth L/2 (4 k .. 1.1 M fluid particles; L = 1 m: 1 M in all)
 // -gpuOrder: how the GPU stores the particles (CudaBackend.hpp): sorted by cell (the solver's way,
 // the default), in input order, or both, one row each (the rows of the input order say so).
 // A CPU run whose time, estimated from the last CPU run of the same thread count, exceeds
@@ -67,7 +67,7 @@ std::vector<Case> cases(const std::string& series) {
   if (all || series == "2d")
     for (double L : {1.0, 2.0, 4.0, 8.0}) list.push_back({"size2D-L" + std::to_string(static_cast<int>(L)), 2, L, L, 0});
   if (all || series == "3d")
-    for (double L : {0.2, 0.4, 0.8, 1.3})
+    for (double L : {0.2, 0.4, 0.8, 1.0, 1.3})
       list.push_back({"size3D-L" + std::to_string(L).substr(0, 3), 3, L, L, L / 2});
   return list;
 }
