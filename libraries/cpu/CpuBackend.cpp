@@ -209,7 +209,7 @@ void CpuBackend<D>::correct(double dt) {
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i)
       if (carriesPressure(kind_[i]))
-        pHat_[i] = minimumNeighbourPressure<D>(i, x_.data(), p_.data(), kind_.data(), nb, parameters_.small.re);
+        pHat_[i] = minimumNeighbourPressure<D>(i, x_.data(), p_.data(), kind_.data(), nb, parameters_);
   }
   // u' = -(dt/rho) grad p; u^{k+1} = u* + u'; r^{k+1} = r* + dt u' (section 5, step 6). The gradient
   // reads the neighbours' positions, so positions move only after every u' is known.

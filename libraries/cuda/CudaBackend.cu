@@ -179,9 +179,9 @@ __global__ void clampPressureKernel(int n, double* pressure) {
 
 template <int D>
 __global__ void minimumPressureKernel(int n, const Vec<D>* x, const double* pressure, const ParticleKind* kind,
-                                      NeighbourList nb, double re, double* pHat) {
+                                      NeighbourList nb, MethodParameters<D> p, double* pHat) {
   const int i = particleIndex();
-  if (i < n && carriesPressure(kind[i])) pHat[i] = minimumNeighbourPressure<D>(i, x, pressure, kind, nb, re);
+  if (i < n && carriesPressure(kind[i])) pHat[i] = minimumNeighbourPressure<D>(i, x, pressure, kind, nb, p);
 }
 
 template <int D>
@@ -492,7 +492,7 @@ void CudaBackend<D>::correct(double dt) {
   }
   if (!pHat_.empty()) {
     minimumPressureKernel<D><<<blocksFor(n), blockSize>>>(n, x_.data(), p_.data(), kind_.data(), nb,
-                                                          parameters_.small.re, pHat_.data());
+                                                          parameters_, pHat_.data());
     MPS_KERNEL_CHECK(minimumPressureKernel);
   }
   // u' = -(dt/rho) grad p; u^{k+1} = u* + u'; r^{k+1} = r* + dt u' (section 5, step 6).

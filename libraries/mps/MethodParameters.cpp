@@ -49,6 +49,10 @@ MethodParameters<D> makeMethodParameters(const MethodSettings& s) {
   p.rho = s.rho;
   p.nu = s.nu;
   for (int k = 0; k < D; ++k) p.g[k] = s.g[k];
+  p.voidDryWalls = s.voidDryWalls;
+  p.dryMargin = s.dryMargin * s.spacing;
+  const double gNorm = norm(p.g);
+  p.up = gNorm > 0.0 ? (-1.0 / gNorm) * p.g : Vec<D>::zero();
   return p;
 }
 

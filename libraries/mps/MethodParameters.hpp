@@ -37,6 +37,9 @@ struct MethodParameters {
   double restitution = 0.2;
   bool clampNegativePressure = true;
   bool hydrostaticDummies = true;  // dummies take p_j = p_i + rho g.r_ij in the PPE and the gradient
+  bool voidDryWalls = true;  // wallsAboveSurface void: dry wall and dummy neighbours left out (ParticleOperators.hpp)
+  double dryMargin = 0.0;    // [m] how far above the highest fluid neighbour a wall particle counts as dry
+  Vec<D> up{};               // -g / |g| (zero without gravity)
   bool weaklyCompressible = false;
   double soundSpeed = 20.0;
   double eosExponent = 7.0;

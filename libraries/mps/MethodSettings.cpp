@@ -52,6 +52,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   schemes.warnUnknown({"kernel", "numberDensityRadius", "laplacianRadius", "pressure", "gradient", "laplacian",
                        "source", "sourceNormalisation", "relaxation", "mixedWeight", "compressibility",
                        "compressibilityCoefficient", "freeSurface", "collision", "negativePressure", "dummyPressure",
+                       "wallsAboveSurface", "dryMargin",
                        "weaklyCompressible", "spacing", "dimension", "domain"},
                       log);
   s.spacing = schemes.found("spacing") ? schemes.get<double>("spacing") : spacing;
@@ -93,6 +94,10 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   s.clampNegativePressure = schemes.getWordOrDefault("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
   s.hydrostaticDummies =
       schemes.getWordOrDefault("dummyPressure", {"hydrostatic", "none"}, s.hydrostaticDummies ? "hydrostatic" : "none") == "hydrostatic";
+
+  s.voidDryWalls =
+      schemes.getWordOrDefault("wallsAboveSurface", {"void", "keep"}, s.voidDryWalls ? "void" : "keep") == "void";
+  s.dryMargin = checkedNumber(schemes, "dryMargin", s.dryMargin, [](double v) { return v >= 0.0; }, ">= 0 (in units of l0)");
 
   const Dictionary wc = schemes.subDictOrEmpty("weaklyCompressible");
   wc.warnUnknown({"soundSpeed", "exponent"}, log);

@@ -31,6 +31,11 @@
 //   collision { model none; distance 0.85; restitution 0.2; }  // model none | Lee2011
 //   negativePressure     clamp;      // clamp | keep
 //   dummyPressure        hydrostatic; // none (dummies left out) | hydrostatic (p_i + rho g.r_ij, [PM])
+//   wallsAboveSurface    void;       // void (wall and dummy neighbours higher than dryMargin above the
+//                                    // highest fluid particle a particle sees are left out of its
+//                                    // Laplacian, gradient and p_hat, as the void above the free surface
+//                                    // is: see ParticleOperators.hpp) | keep
+//   dryMargin            0.5;        // in l0
 //   weaklyCompressible { soundSpeed 20; exponent 7; }           // pressure weaklyCompressible only
 //   spacing              <l0>;       // optional: else system/blockParticlesDict's spacing
 //   dimension            2;          // optional: else system/blockParticlesDict's dimension
@@ -97,6 +102,8 @@ struct MethodSettings {
   double restitution = 0.2;
   bool clampNegativePressure = true;
   bool hydrostaticDummies = true;
+  bool voidDryWalls = true;
+  double dryMargin = 0.5;  // in l0
   double soundSpeed = 20.0;
   double eosExponent = 7.0;
   // transportProperties and g

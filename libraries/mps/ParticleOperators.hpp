@@ -67,14 +67,52 @@ MPS_HD inline bool isFreeSurface(double n, int count, const MethodParameters<D>&
   return low && count < p.neighbourCountRatio * p.smallLattice.neighbourCount;
 }
 
-// p_hat_i = min(p_i, p_j) over pressure-carrying neighbours within the gradient radius (section 2).
+// Dry wall and dummy particles (wallsAboveSurface void). A wall that rises above the water has wall
+// and dummy particles where the fluid beside it has nothing: above the free surface the fluid's
+// neighbourhood ends, and so must the wall's, or the operators see neighbours there that the fluid
+// away from the wall does not have (the dry wall particles at p = 0, the dummies at a hydrostatic
+// pressure that turns negative above the water). In the still tank (hydrostaticLong) they pulled the
+// pressure of the second fluid row beside each wall 29 % below the rest of the row (128 against
+// 181 Pa at 0.01 s), which drove a circulation (up along the wall, inward along the surface). So a
+// wall or dummy neighbour j of i that lies more than dryMargin above the highest fluid particle i
+// sees (i included, along -g) is left out, as the void above the surface is. Without gravity, or
+// when i sees no fluid, nothing is left out.
+template <int D>
+MPS_HD inline double fluidTop(int i, const Vec<D>* x, const ParticleKind* kind, NeighbourList nb,
+                              const MethodParameters<D>& p) {
+  const double none = 1e300;
+  if (!p.voidDryWalls || norm2(p.up) == 0.0) return none;
+  bool found = isFluid(kind[i]);
+  double top = found ? dot(p.up, x[i]) : -none;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    if (!isFluid(kind[j])) continue;
+    const double h = dot(p.up, x[j]);
+    if (h > top) top = h;
+    found = true;
+  }
+  return found ? top + p.dryMargin : none;
+}
+
+// Whether neighbour j is a wall or dummy particle above top (fluidTop of the particle it is seen from).
+template <int D>
+MPS_HD inline bool isDryNeighbour(int j, const Vec<D>* x, const ParticleKind* kind, double top,
+                                  const MethodParameters<D>& p) {
+  return !isFluid(kind[j]) && dot(p.up, x[j]) > top;
+}
+
+// p_hat_i = min(p_i, p_j) over pressure-carrying neighbours within the gradient radius (section 2),
+// dry wall particles left out.
 template <int D>
 MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const double* pr, const ParticleKind* kind,
-                                              NeighbourList nb, double re) {
+                                              NeighbourList nb, const MethodParameters<D>& p) {
+  const double re2 = p.small.re * p.small.re;
+  const double top = fluidTop<D>(i, x, kind, nb, p);
   double pmin = pr[i];
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
-    if (carriesPressure(kind[j]) && norm2(x[j] - x[i]) < re * re && pr[j] < pmin) pmin = pr[j];
+    if (carriesPressure(kind[j]) && norm2(x[j] - x[i]) < re2 && pr[j] < pmin && !isDryNeighbour<D>(j, x, kind, top, p))
+      pmin = pr[j];
   }
   return pmin;
 }
@@ -111,10 +149,12 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
   const bool corrected = p.gradient == GradientModel::corrected;
   SymmetricMatrix<D> moment = SymmetricMatrix<D>::zero();
   const double re2 = p.small.re * p.small.re;
+  const double top = fluidTop<D>(i, x, kind, nb, p);
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
     const bool dummy = !carriesPressure(kind[j]);
     if (dummy && !p.hydrostaticDummies && p.gradient != GradientModel::antisymmetric) continue;
+    if (isDryNeighbour<D>(j, x, kind, top, p)) continue;
     const Vec<D> rij = x[j] - x[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;

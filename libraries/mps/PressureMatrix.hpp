@@ -13,6 +13,7 @@
 #include "core/HostDevice.hpp"
 #include "mps/MethodParameters.hpp"
 #include "mps/NeighbourGrid.hpp"
+#include "mps/ParticleOperators.hpp"
 #include "particles/ParticleKind.hpp"
 
 namespace mps {
@@ -40,11 +41,15 @@ MPS_HD inline double fillPressureRow(int i, const Vec<D>* x, const ParticleKind*
   int diagonalSlot = -1;
   const double re2 = p.large.re * p.large.re;
   double known = 0.0;
+  const double top = fluidTop<D>(i, x, kind, nb, p);
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
     const Vec<D> rij = x[j] - x[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
+    // Dry wall and dummy particles (ParticleOperators.hpp) are left out; a wall with an unknown never
+    // is, which keeps the matrix symmetric (a_ij and a_ji both present).
+    if (equation[j] < 0 && isDryNeighbour<D>(j, x, kind, top, p)) continue;
     if (!carriesPressure(kind[j])) {
       // -(1/rho) w (p_j - p_i) with p_j - p_i = rho g.r_ij, moved to the right-hand side
       if (p.hydrostaticDummies) known += p.laplacianWeight(sqrt(r2)) * dot(p.g, rij);

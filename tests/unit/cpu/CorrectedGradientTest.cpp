@@ -62,7 +62,7 @@ void checkFullLatticeAndSurface() {
   std::vector<double> pHat(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     pHat[i] = minimumNeighbourPressure<D>(static_cast<int>(i), b.x.data(), p.data(), b.kind.data(), nb,
-                                          b.parameters.small.re);
+                                          b.parameters);
   MethodParameters<D> parameters = b.parameters;
   parameters.gradient = GradientModel::corrected;
   const Vec<D> withHat = pressureGradient<D>(b.centre, b.x.data(), p.data(), pHat.data(), b.kind.data(), nb, parameters);

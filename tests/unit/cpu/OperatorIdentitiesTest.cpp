@@ -36,7 +36,7 @@ void checkGradientOfLinearPressure() {
     const NeighbourList nb = b.search.list();
     for (std::size_t i = 0; i < p.size(); ++i)
       pHat[i] = minimumNeighbourPressure<D>(static_cast<int>(i), b.x.data(), p.data(), b.kind.data(), nb,
-                                            b.parameters.small.re);
+                                            b.parameters);
     const Vec<D> g = pressureGradient<D>(b.centre, b.x.data(), p.data(), pHat.data(), b.kind.data(), nb, b.parameters);
     INFO("gradient " << modelName(model));
     if (model == GradientModel::CMPS) {
