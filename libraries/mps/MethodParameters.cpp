@@ -25,6 +25,8 @@ MethodParameters<D> makeMethodParameters(const MethodSettings& s) {
   }
   p.gradient = s.gradient;
   p.gradientScale = D / p.smallLattice.n0;
+  p.repulsionStart = s.repulsionStart * s.spacing;
+  p.repulsionEnd = s.repulsionEnd * s.spacing;
   p.source = s.source;
   // (1/n) Dn/Dt = -div u: published HS divides Dn/Dt by n0; the lattice form by sum(-w' r)/d, which
   // makes the discrete divergence of a linear velocity field exact on the lattice (section 3).

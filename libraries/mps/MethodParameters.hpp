@@ -23,6 +23,8 @@ struct MethodParameters {
   double laplacianScale = 0.0;   // Laplacian = laplacianScale * sum weight(r) (phi_j - phi_i)
   GradientModel gradient = GradientModel::corrected;
   double gradientScale = 0.0;    // d / n0 (small)
+  double repulsionStart = 0.0;   // [m] corrected gradient: the full p_hat repulsion for pairs closer than
+  double repulsionEnd = 0.0;     // this, none beyond that (ParticleOperators.hpp, repulsionShare)
   SourceModel source = SourceModel::mixed;
   double divergenceScale = 0.0;  // c in  div u = -c * Dn/Dt  (1/n0 published, d/sum(-w' r) lattice)
   double relaxation = 0.2;

@@ -2,6 +2,7 @@
 
 #include "mps/NamedChoice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,7 +53,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   schemes.warnUnknown({"kernel", "numberDensityRadius", "laplacianRadius", "pressure", "gradient", "laplacian",
                        "source", "sourceNormalisation", "relaxation", "mixedWeight", "compressibility",
                        "compressibilityCoefficient", "freeSurface", "collision", "negativePressure", "dummyPressure",
-                       "wallsAboveSurface", "dryMargin",
+                       "wallsAboveSurface", "dryMargin", "repulsion",
                        "weaklyCompressible", "spacing", "dimension", "domain"},
                       log);
   s.spacing = schemes.found("spacing") ? schemes.get<double>("spacing") : spacing;
@@ -76,6 +77,14 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
                     [](double v) { return v >= 0.0; }, ">= 0 [1/Pa]");
   if (s.compressibility != CompressibilityModel::none && s.compressibilityCoefficient == 0.0)
     throw schemes.entryError("compressibilityCoefficient", "must be > 0 when compressibility is not none");
+
+  const Dictionary repulsion = schemes.subDictOrEmpty("repulsion");
+  repulsion.warnUnknown({"start", "end"}, log);
+  s.repulsionStart = checkedNumber(repulsion, "start", s.repulsionStart, [](double v) { return v > 0.0; }, "> 0 (in units of l0)");
+  s.repulsionEnd = checkedNumber(repulsion, "end", std::max(s.repulsionEnd, s.repulsionStart), [](double v) { return v > 0.0; },
+                                 "> 0 (in units of l0)");
+  if (s.repulsionEnd < s.repulsionStart)
+    throw repulsion.entryError("end", "must be >= start (" + std::to_string(s.repulsionStart) + ")");
 
   const Dictionary surface = schemes.subDictOrEmpty("freeSurface");
   surface.warnUnknown({"beta", "neighbourCountRule", "neighbourCountRatio"}, log);

@@ -14,6 +14,11 @@
 //   laplacianRadius      3.1;        // re/l0 for the Laplacian (pressure matrix, viscosity) (>= 1)
 //   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
 //   gradient             corrected;  // standard | CMPS | antisymmetric | corrected (see ParticleOperators.hpp)
+//   repulsion { start 1.415; end 1.45; }  // in l0, corrected gradient only: its p_hat repulsion between
+//                                    // fluid particles (walls and dummies keep it all) acts on
+//                                    // the lattice's nearest and diagonal neighbours and fades out
+//                                    // (smoothstep) between start and end; start = end =
+//                                    // numberDensityRadius: over the whole radius (ParticleOperators.hpp)
 //   laplacian            standard;   // standard | HL | HL-lattice
 //   source               HS-PND;     // PND | HS | HS-ECS | HS-PND (mixed: (1-w) HS + w PND)
 //   mixedWeight          0.1;        // w of the HS-PND source, in (0, 1)
@@ -28,7 +33,10 @@
 //                                        // dt = 1 ms and takes its hydrostatic support away every step
 //                                        // (a 10 m column swung -35 .. +32 %; with 1e-11: within 1 % for 0.45 s)
 //   freeSurface { beta 0.97; neighbourCountRule off; neighbourCountRatio 0.85; }
-//   collision { model none; distance 0.85; restitution 0.2; }  // model none | Lee2011
+//   collision { model Lee2011; distance 0.85; restitution 0.2; }  // model none | Lee2011. On by
+//                                    // default since session 4: without it the free-surface rows of still
+//                                    // water (p = 0, no repulsion between them) pair up and churn
+//                                    // (hydrostaticLong, 20 s: drift mean 0.54 / max 9.3 l0; with it 0.09 / 1.7)
 //   negativePressure     clamp;      // clamp | keep
 //   dummyPressure        hydrostatic; // none (dummies left out) | hydrostatic (p_i + rho g.r_ij, [PM])
 //   wallsAboveSurface    void;       // void (wall and dummy neighbours higher than dryMargin above the
@@ -80,6 +88,8 @@ struct MethodSettings {
   double laplacianRadius = 3.1;
   PressureModel pressure = PressureModel::implicit;
   GradientModel gradient = GradientModel::corrected;
+  double repulsionStart = 1.415;  // in l0: the corrected gradient's p_hat repulsion fades out between
+  double repulsionEnd = 1.45;     // these two distances (ParticleOperators.hpp)
   LaplacianModel laplacian = LaplacianModel::standard;
   SourceModel source = SourceModel::mixed;
   SourceNormalisation sourceNormalisation = SourceNormalisation::lattice;
@@ -90,7 +100,7 @@ struct MethodSettings {
   double beta = 0.97;
   bool neighbourCountRule = false;
   double neighbourCountRatio = 0.85;
-  CollisionModel collision = CollisionModel::none;
+  CollisionModel collision = CollisionModel::Lee2011;
   // In l0. The implementations mps-equations.md section 5 cites use 0.5 or 0.85. It must exceed
   // l0/sqrt(2): a particle slipping through a 3D wall layer passes the middle of four wall particles,
   // 0.707 l0 from each (stability damBreak3D, full version, with 0.7: a particle 0.7072 l0 from four

@@ -128,7 +128,8 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // for hydrostatic pressure on a lattice). That identity needs the whole lattice around i, so near a
 // wall the dummies always take part (without them the 2 p_i sum of the missing dummies pushes the
 // fluid into the wall). With p >= 0 every pair term is repulsive.
-//   corrected      C_i^-1 sum (p_j - p_hat_i) r_ij w / r^2,  C_i = sum w r_ij (x) r_ij / r^2
+//   corrected      C_i^-1 sum (p_j - p_i + s(r) (p_i - p_hat_i)) r_ij w / r^2,  C_i = sum w r_ij (x) r_ij / r^2
+//                  (s: the repulsion's reach, below; s = 1 is the standard bracket p_j - p_hat_i)
 // The corrected form (the gradient correction of Khayyer & Gotoh 2011, on the standard bracket) is
 // the standard one wherever the neighbourhood is the full lattice (C_i = (n0/d) I there). Its
 // consistency part (the bracket p_j - p_i) is exact for a linear pressure on any arrangement; the
@@ -139,8 +140,33 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // (max drift 11.5 against 3.2 l0 at 1 s, dam-break front 0.046 against 0.035 after the shift). Where
 // the neighbourhood is far from full (det((d/n0) C_i) < minimumCorrectionDeterminant: the free
 // surface, a lone particle, a single column) C_i^-1 would amplify a one-sided sum against the
-// Dirichlet p = 0, so those particles keep the standard form.
+// Dirichlet p = 0, so those particles keep the standard scaling d/n0 (with the repulsion below).
+//   The repulsion's reach. In the corrected form the bracket is p_j - p_i + s(r) (p_i - p_hat_i): between
+// fluid particles the repulsion acts on pairs closer than repulsionStart (1.415 l0: the lattice's
+// nearest and diagonal neighbours) and fades out (smoothstep) to nothing at repulsionEnd (1.45 l0);
+// wall and dummy neighbours keep it over the whole radius (s = 1), which keeps fast fluid off the
+// walls (with s(r) for them too, damBreak2D at Co = 1 put a particle into the floor layer before
+// the run was stopped, and the run-up over a low far wall stayed inside). Over the whole
+// gradient radius (Koshizuka's p_j - p_hat_i) the pairs at 1.45 .. 2.1 l0 make the still square
+// lattice unstable: from about 0.2 s alternate rows slide against each other and the lattice
+// rearranges everywhere, down to the floor (hydrostaticLong, 20 s: bulk rows 0.3 .. 0.5 l0 from
+// their start, half of it the local rearrangement). Measured at 1 s (drift mean / max, l0): reach
+// 2.1 (as before) 0.53 / 2.59; 1.6 0.43 / 3.6; 1.5 0.20 / 3.1; 1.45 0.15 / 2.0; 1.42 0.06 / 1.3
+// (sharp cut-offs, fluid and wall pairs alike); 1.2 (nearest only) 0.84 / 7.0; 1.0 (none on the lattice) 0.43 / 2.3. With 1.42
+// the rows below the top five stay within 0.05 l0 for 20 s. The fade keeps the force continuous
+// (a sharp cut-off at 1.44 let a surface particle reach 21 m/s at 0.63 s). On the full lattice
+// sum r w / r^2 vanishes shell by shell, so the form is still the standard one there.
 constexpr double minimumCorrectionDeterminant = 0.5;
+
+// The share s(r) of the p_hat repulsion of a pair r apart (r2 = r^2): 1 up to repulsionStart, 0 from
+// repulsionEnd, smoothstep between.
+template <int D>
+MPS_HD inline double repulsionShare(double r2, const MethodParameters<D>& p) {
+  if (r2 <= p.repulsionStart * p.repulsionStart) return 1.0;
+  if (r2 >= p.repulsionEnd * p.repulsionEnd) return 0.0;
+  const double t = (sqrt(r2) - p.repulsionStart) / (p.repulsionEnd - p.repulsionStart);
+  return 1.0 - t * t * (3.0 - 2.0 * t);
+}
 
 template <int D>
 MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, const double* pHat,
@@ -163,8 +189,10 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
     const double pj = !dummy ? pr[j] : (p.hydrostaticDummies ? pr[i] + p.rho * dot(p.g, rij) : pr[i]);
     double bracket = 0.0;
     switch (p.gradient) {
-      case GradientModel::standard:
-      case GradientModel::corrected: bracket = pj - pHat[i]; break;
+      case GradientModel::standard: bracket = pj - pHat[i]; break;
+      case GradientModel::corrected:
+        bracket = pj - pr[i] + (dummy ? 1.0 : repulsionShare<D>(r2, p)) * (pr[i] - pHat[i]);
+        break;
       case GradientModel::CMPS: bracket = (pr[i] + pj) - (pHat[i] + (dummy ? pj : pHat[j])); break;
       case GradientModel::antisymmetric: bracket = pr[i] + pj; break;
     }

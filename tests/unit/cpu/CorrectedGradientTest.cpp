@@ -85,7 +85,51 @@ void checkFullLatticeAndSurface() {
   CHECK(errorOfLinearGradient<D>(standardAtTop) > 0.1);  // one-sided: the standard form is off there
 }
 
+// The p_hat repulsion reaches the nearest and diagonal neighbours only (repulsion { start 1.415; end
+// 1.45; }): with the centre's neighbour at 2 l0 removed, the shells that remain are symmetric, so the
+// corrected gradient of a linear pressure (with the solver's p_hat) stays exact; with the repulsion
+// over the whole radius (start = end = 2.1) the missing pair's repulsion shows.
+template <int D>
+void checkRepulsionReach() {
+  MethodSettings settings = defaultSettings(D);
+  LatticeBlock<D> b(settings);
+  const std::vector<double> p = linearPressure(b);
+  // Remove the neighbour 2 l0 away along x0: an outflow particle is in no neighbour list.
+  for (std::size_t i = 0; i < b.x.size(); ++i) {
+    Vec<D> d = b.x[i] - b.x[b.centre];
+    d[0] -= 2.0 * b.parameters.l0;
+    if (norm(d) < 1e-9) b.kind[i] = ParticleKind::outflow;
+  }
+  b.searchAgain();
+  const NeighbourList nb = b.search.list();
+  std::vector<double> pHat(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    pHat[i] = minimumNeighbourPressure<D>(static_cast<int>(i), b.x.data(), p.data(), b.kind.data(), nb, b.parameters);
+  auto errorWithReach = [&](double start, double end) {
+    MethodParameters<D> parameters = b.parameters;
+    parameters.gradient = GradientModel::corrected;
+    parameters.repulsionStart = start * parameters.l0;
+    parameters.repulsionEnd = end * parameters.l0;
+    return errorOfLinearGradient<D>(
+        pressureGradient<D>(b.centre, b.x.data(), p.data(), pHat.data(), b.kind.data(), nb, parameters));
+  };
+  const double nearOnly = errorWithReach(settings.repulsionStart, settings.repulsionEnd);
+  const double wholeRadius = errorWithReach(settings.numberDensityRadius, settings.numberDensityRadius);
+  INFO("relative error with the repulsion on near pairs " << nearOnly << ", over the whole radius " << wholeRadius);
+  CHECK(nearOnly < 1e-9);
+  CHECK(wholeRadius > 1e-3);
+}
+
 }  // namespace
+
+TEST_CASE("the corrected gradient's p_hat repulsion acts on nearest and diagonal neighbours only, in 2D",
+          "[operators][gradient]") {
+  checkRepulsionReach<2>();
+}
+TEST_CASE("the corrected gradient's p_hat repulsion acts on nearest and diagonal neighbours only, in 3D",
+          "[operators][gradient]") {
+  checkRepulsionReach<3>();
+}
 
 TEST_CASE("the corrected gradient's consistency part is exact for a linear pressure on a disordered 2D arrangement",
           "[operators][gradient]") {

@@ -54,6 +54,9 @@ struct LatticeBlock {
     search.build(x, kind, grid_, parameters.searchRadius);
   }
 
+  // Searches again (after kinds changed).
+  void searchAgain() { search.build(x, kind, grid_, parameters.searchRadius); }
+
  private:
   GridGeometry<D> grid_;
 };

@@ -35,13 +35,24 @@ TEST_CASE("an empty mpsSchemes gives the documented defaults", "[settings]") {
   CHECK(s.source == SourceModel::mixed);
   CHECK(s.mixedWeight == 0.1);
   CHECK(s.hydrostaticDummies);
-  CHECK(s.collision == CollisionModel::none);
+  CHECK(s.collision == CollisionModel::Lee2011);
+  CHECK(s.voidDryWalls);
+  CHECK(s.dryMargin == 0.5);
+  CHECK(s.repulsionStart == 1.415);
+  CHECK(s.repulsionEnd == 1.45);
   CHECK(s.compressibility == CompressibilityModel::diagonal);
   CHECK(s.compressibilityCoefficient == 1e-11);
   CHECK(s.beta == 0.97);
   CHECK(s.spacing == 0.01);
   CHECK(s.g[1] == -9.81);
   CHECK(s.linearSolver.maxIter == 100);
+}
+
+TEST_CASE("the repulsion's end before its start is an error naming the entry", "[settings]") {
+  CHECK_THROWS_WITH(settingsFrom("repulsion { start 1.5; end 1.42; }"), Catch::Contains("end") && Catch::Contains("start"));
+  const MethodSettings s = settingsFrom("repulsion { start 2.1; } wallsAboveSurface keep;");
+  CHECK(s.repulsionEnd == 2.1);  // end follows a start beyond its default
+  CHECK_FALSE(s.voidDryWalls);
 }
 
 TEST_CASE("an unknown model name is an error listing the allowed names", "[settings]") {
