@@ -14,8 +14,8 @@
 //   laplacianRadius      3.1;        // re/l0 for the Laplacian (pressure matrix, viscosity) (>= 1)
 //   pressure             implicit;   // implicit (PPE) | weaklyCompressible (equation of state, paper eq. 19)
 //   gradient             corrected;  // standard | CMPS | antisymmetric | corrected (see ParticleOperators.hpp)
-//   repulsion { start 1.415; end 1.45; }  // in l0, corrected gradient only: its p_hat repulsion between
-//                                    // fluid particles (walls and dummies keep it all) acts on
+//   repulsion { start 1.415; end 1.45; }  // in l0, corrected gradient only: its p_hat repulsion from
+//                                    // fluid and wall neighbours (dummies keep it all) acts on
 //                                    // the lattice's nearest and diagonal neighbours and fades out
 //                                    // (smoothstep) between start and end; start = end =
 //                                    // numberDensityRadius: over the whole radius (ParticleOperators.hpp)

@@ -141,19 +141,20 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // the neighbourhood is far from full (det((d/n0) C_i) < minimumCorrectionDeterminant: the free
 // surface, a lone particle, a single column) C_i^-1 would amplify a one-sided sum against the
 // Dirichlet p = 0, so those particles keep the standard scaling d/n0 (with the repulsion below).
-//   The repulsion's reach. In the corrected form the bracket is p_j - p_i + s(r) (p_i - p_hat_i): between
-// fluid particles the repulsion acts on pairs closer than repulsionStart (1.415 l0: the lattice's
-// nearest and diagonal neighbours) and fades out (smoothstep) to nothing at repulsionEnd (1.45 l0);
-// wall and dummy neighbours keep it over the whole radius (s = 1), which keeps fast fluid off the
-// walls (with s(r) for them too, damBreak2D at Co = 1 put a particle into the floor layer before
-// the run was stopped, and the run-up over a low far wall stayed inside). Over the whole
+//   The repulsion's reach. In the corrected form the bracket is p_j - p_i + s(r) (p_i - p_hat_i): from
+// fluid and wall neighbours the repulsion acts on pairs closer than repulsionStart (1.415 l0: the
+// lattice's nearest and diagonal neighbours) and fades out (smoothstep) to nothing at repulsionEnd
+// (1.45 l0); dummy neighbours keep it over the whole radius (s = 1), which keeps fast fluid off the
+// walls (with s(r) for dummies too, damBreak2D at Co = 1 put a particle into the floor layer before
+// the run was stopped, and the run-up over a low far wall stayed inside; with s = 1 for wall
+// particles as well the still tank drifted 0.36 / 3.5 l0 in 20 s). Over the whole
 // gradient radius (Koshizuka's p_j - p_hat_i) the pairs at 1.45 .. 2.1 l0 make the still square
 // lattice unstable: from about 0.2 s alternate rows slide against each other and the lattice
-// rearranges everywhere, down to the floor (hydrostaticLong, 20 s: bulk rows 0.3 .. 0.5 l0 from
-// their start, half of it the local rearrangement). Measured at 1 s (drift mean / max, l0): reach
-// 2.1 (as before) 0.53 / 2.59; 1.6 0.43 / 3.6; 1.5 0.20 / 3.1; 1.45 0.15 / 2.0; 1.42 0.06 / 1.3
-// (sharp cut-offs, fluid and wall pairs alike); 1.2 (nearest only) 0.84 / 7.0; 1.0 (none on the lattice) 0.43 / 2.3. With 1.42
-// the rows below the top five stay within 0.05 l0 for 20 s. The fade keeps the force continuous
+// rearranges everywhere, down to the floor (hydrostaticLong at 1 s: every row 0.4 .. 0.5 l0 from its
+// start, about half of it the local rearrangement). Measured at 1 s (drift mean / max, l0; sharp
+// cut-offs on every pair): reach 2.1 (as before) 0.53 / 2.59; 1.6 0.43 / 3.6; 1.5 0.20 / 3.1; 1.45
+// 0.15 / 2.0; 1.42 0.06 / 1.3; 1.2 (nearest only) 0.84 / 7.0; 1.0 (none on the lattice) 0.43 / 2.3.
+// With 1.42 the rows below the top five stay within 0.05 l0 for 20 s. The fade keeps the force continuous
 // (a sharp cut-off at 1.44 let a surface particle reach 21 m/s at 0.63 s). On the full lattice
 // sum r w / r^2 vanishes shell by shell, so the form is still the standard one there.
 constexpr double minimumCorrectionDeterminant = 0.5;
