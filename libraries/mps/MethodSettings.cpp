@@ -2,6 +2,7 @@
 
 #include "mps/NamedChoice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,6 +53,7 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   schemes.warnUnknown({"kernel", "numberDensityRadius", "laplacianRadius", "pressure", "gradient", "laplacian",
                        "source", "sourceNormalisation", "relaxation", "mixedWeight", "compressibility",
                        "compressibilityCoefficient", "freeSurface", "collision", "negativePressure", "dummyPressure",
+                       "wallsAboveSurface", "dryMargin", "repulsion",
                        "weaklyCompressible", "spacing", "dimension", "domain"},
                       log);
   s.spacing = schemes.found("spacing") ? schemes.get<double>("spacing") : spacing;
@@ -76,6 +78,14 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   if (s.compressibility != CompressibilityModel::none && s.compressibilityCoefficient == 0.0)
     throw schemes.entryError("compressibilityCoefficient", "must be > 0 when compressibility is not none");
 
+  const Dictionary repulsion = schemes.subDictOrEmpty("repulsion");
+  repulsion.warnUnknown({"start", "end"}, log);
+  s.repulsionStart = checkedNumber(repulsion, "start", s.repulsionStart, [](double v) { return v > 0.0; }, "> 0 (in units of l0)");
+  s.repulsionEnd = checkedNumber(repulsion, "end", std::max(s.repulsionEnd, s.repulsionStart), [](double v) { return v > 0.0; },
+                                 "> 0 (in units of l0)");
+  if (s.repulsionEnd < s.repulsionStart)
+    throw repulsion.entryError("end", "must be >= start (" + std::to_string(s.repulsionStart) + ")");
+
   const Dictionary surface = schemes.subDictOrEmpty("freeSurface");
   surface.warnUnknown({"beta", "neighbourCountRule", "neighbourCountRatio"}, log);
   s.beta = checkedNumber(surface, "beta", 0.97, [](double v) { return v > 0.0 && v <= 1.0; }, "in (0, 1]");
@@ -93,6 +103,10 @@ MethodSettings methodSettingsFrom(const Dictionary& schemes, const Dictionary& s
   s.clampNegativePressure = schemes.getWordOrDefault("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
   s.hydrostaticDummies =
       schemes.getWordOrDefault("dummyPressure", {"hydrostatic", "none"}, s.hydrostaticDummies ? "hydrostatic" : "none") == "hydrostatic";
+
+  s.voidDryWalls =
+      schemes.getWordOrDefault("wallsAboveSurface", {"void", "keep"}, s.voidDryWalls ? "void" : "keep") == "void";
+  s.dryMargin = checkedNumber(schemes, "dryMargin", s.dryMargin, [](double v) { return v >= 0.0; }, ">= 0 (in units of l0)");
 
   const Dictionary wc = schemes.subDictOrEmpty("weaklyCompressible");
   wc.warnUnknown({"soundSpeed", "exponent"}, log);
