@@ -11,7 +11,8 @@
 # lacks them.
 # Order: every build's gpuTests (the base first), every build's paper series (30 steps, storage by
 # cell and in input order, and for a build whose mpsBench knows -gpuSmallSolver every small-system
-# solver path), racecheck of each candidate's 2D steps, the last build's benchmark of every series
+# solver path), racecheck of each candidate's 2D steps (of the only build when there is one; and
+# racecheck and synccheck of its one-launch PCG tests where it has them), the last build's benchmark of every series
 # (both storage orders, 5 steps).
 out=$1; shift
 suffixes=("$@"); [ ${#suffixes[@]} -gt 0 ] || suffixes=(-main "")
@@ -30,9 +31,16 @@ for v in "${suffixes[@]}"; do
     timeout 40 bin/mpsBench$v -series paper -steps 30 -noCpu -gpuOrder both $extra -out $out/paper$v.txt > $out/paper$v.log 2>&1
     echo "paper$v rc $?"; cut -c1-175 $out/paper$v.txt | grep -v "^#"
 done
-for v in "${suffixes[@]:1}"; do
+candidates=("${suffixes[@]:1}"); [ ${#candidates[@]} -gt 0 ] || candidates=("${suffixes[@]}")
+for v in "${candidates[@]}"; do
     timeout 45 compute-sanitizer --tool racecheck bin/gpuTests$v "[2D][steps]" > $out/racecheck$v.log 2>&1
     echo "racecheck$v rc $?"; tail -3 $out/racecheck$v.log
+    if bin/gpuTests$v --list-tags 2>/dev/null | grep -q "\[pcg\]"; then
+        for tool in racecheck synccheck; do
+            timeout 45 compute-sanitizer --tool $tool --error-exitcode 9 bin/gpuTests$v "[pcg]" > $out/$tool-pcg$v.log 2>&1
+            echo "$tool [pcg]$v rc $?"; tail -3 $out/$tool-pcg$v.log
+        done
+    fi
 done
 last=${suffixes[-1]}
 timeout 90 bin/mpsBench$last -steps 5 -noCpu -gpuOrder both -out $out/bench$last.txt > $out/mpsBench$last.log 2>&1
