@@ -10,21 +10,67 @@
 
 namespace mps::cuda {
 
+// The state entering an iteration. The solver keeps two, indexed by the parity of the iteration:
+// the kernels of iteration k read slot k % 2 in every block, and block 0 of its last kernel writes
+// slot (k + 1) % 2, so that no block reads a value that another block of the same kernel replaced.
+struct IterationState {
+  double rz = 0.0;     // r . z
+  int done = 0;        // |r|^2 < threshold was reached: the kernels of every later iteration return at once
+  int iterations = 0;  // iterations before convergence (as Eigen: the converging one is not counted)
+};
+
 // The iteration's scalars, kept on the device so that no step of the loop waits for the host.
 struct SolverScalars {
-  double rz = 0.0;         // r . z
-  double alpha = 0.0;
-  double beta = 0.0;
-  double rr = 0.0;         // r . r of the recursive residual
+  IterationState state[2];
   double threshold = 0.0;  // tol^2 |b|^2, as Eigen's ConjugateGradient
   double sum = 0.0;        // the last plain reduction (|b|^2, |r|^2)
-  int done = 0;
-  int iterations = 0;
 };
+
+// The device arrays of the iteration, one struct for every kernel that takes them.
+struct PcgArrays {
+  int n = 0;
+  int blocks = 0;       // of the grid-stride kernels, and so the number of partial sums of each product
+  double* x = nullptr;  // solution
+  double* r = nullptr;  // residual
+  double* z = nullptr;  // M^-1 r
+  double* p = nullptr;  // direction
+  double* q = nullptr;  // A p
+  const double* inverseDiagonal = nullptr;
+  double* partials = nullptr;  // the per-block partial sums, one segment per product (below)
+  SolverScalars* scalars = nullptr;
+};
+
+// The cuSPARSE descriptors of one solve: the matrix and the vectors of its two products, A p in the
+// iteration and A x for the residual. A captured graph does not refer to them (its SpMV nodes hold
+// the device addresses), so it stays valid after they are destroyed.
+struct SpmvDescriptors {
+  SpmvDescriptors() = default;
+  SpmvDescriptors(const SpmvDescriptors&) = delete;
+  SpmvDescriptors& operator=(const SpmvDescriptors&) = delete;
+  ~SpmvDescriptors();
+
+  cusparseSpMatDescr_t matrix = nullptr;
+  cusparseDnVecDescr_t direction = nullptr, product = nullptr, solution = nullptr, residual = nullptr;
+};
+
+static_assert(CudaPressureSolver::checkInterval % 2 == 0,
+              "a graph of checkInterval iterations must start and end on state slot 0");
 
 namespace {
 
+// A destructor cannot throw: a release that fails is said on stderr instead.
+void reportFailedRelease(cudaError_t status, const char* call) noexcept {
+  if (status != cudaSuccess) std::cerr << "Warning: " << call << " failed: " << cudaGetErrorString(status) << '\n';
+}
+void reportFailedRelease(cusparseStatus_t status, const char* call) noexcept {
+  if (status != CUSPARSE_STATUS_SUCCESS)
+    std::cerr << "Warning: " << call << " failed: " << cusparseGetErrorString(status) << '\n';
+}
+#define MPS_RELEASE_CHECK(call) reportFailedRelease((call), #call)
+
 constexpr int maxReductionBlocks = 1024;
+// Where the partial sums of each product lie in PcgArrays::partials.
+constexpr int pApSegment = 0, rrSegment = maxReductionBlocks, rzSegment = 2 * maxReductionBlocks;
 
 int reductionBlocks(int n) { return std::max(1, std::min(maxReductionBlocks, blocksFor(n))); }
 
@@ -32,9 +78,9 @@ using BlockSum = cub::BlockReduce<double, blockSize>;
 
 // Partial sums of a . b, one per block, over a grid-stride loop (fixed block count, so that the
 // second stage is one block; the two-stage sum is deterministic, unlike atomics).
-__global__ void productPartialsKernel(int n, const double* a, const double* b, const SolverScalars* skipWhenDone,
+__global__ void productPartialsKernel(int n, const double* a, const double* b, const int* skipWhenSet,
                                       double* partials) {
-  if (skipWhenDone && skipWhenDone->done) return;
+  if (skipWhenSet && *skipWhenSet) return;
   __shared__ typename BlockSum::TempStorage storage;
   double s = 0.0;
   for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) s += a[i] * b[i];
@@ -42,60 +88,40 @@ __global__ void productPartialsKernel(int n, const double* a, const double* b, c
   if (threadIdx.x == 0) partials[blockIdx.x] = total;
 }
 
+// The sum of `count` partial sums, returned to every thread. Every block adds them in the same
+// order and gets the same bits, so each block of a kernel can derive the iteration's scalars itself
+// instead of waiting for a one-block kernel to do it.
 __device__ double sumOfPartials(const double* partials, int count) {
   __shared__ typename BlockSum::TempStorage storage;
+  __shared__ double total;
   double s = 0.0;
   for (int k = threadIdx.x; k < count; k += blockDim.x) s += partials[k];
-  return BlockSum(storage).Sum(s);  // valid in thread 0
-}
-
-__global__ void plainSumKernel(const double* partials, int count, SolverScalars* s) {
-  const double total = sumOfPartials(partials, count);
-  if (threadIdx.x == 0) s->sum = total;
-}
-
-__global__ void initialProductKernel(const double* partials, int count, SolverScalars* s) {
-  const double total = sumOfPartials(partials, count);
-  if (threadIdx.x == 0) s->rz = total;
-}
-
-__global__ void alphaKernel(const double* partials, int count, SolverScalars* s) {
-  if (s->done) return;
-  const double pAp = sumOfPartials(partials, count);
-  if (threadIdx.x == 0) s->alpha = s->rz / pAp;
-}
-
-// After the residual update: stop when |r|^2 < threshold (the iteration count is that of Eigen:
-// the iteration that converges is not counted), else beta = (r.z)_new / (r.z)_old.
-__global__ void convergenceKernel(const double* partials, int count, SolverScalars* s, int iteration) {
-  if (s->done) return;
-  const double rr = sumOfPartials(partials, count);
+  const double blockTotal = BlockSum(storage).Sum(s);  // valid in thread 0
+  if (threadIdx.x == 0) total = blockTotal;
   __syncthreads();
-  const double rz = sumOfPartials(partials + maxReductionBlocks, count);
-  if (threadIdx.x != 0) return;
-  s->rr = rr;
-  if (rr < s->threshold) {
-    s->done = 1;
-    s->iterations = iteration;
-    return;
-  }
-  s->beta = rz / s->rz;
-  s->rz = rz;
+  const double result = total;
+  __syncthreads();  // every thread has read `total` before a next call overwrites it
+  return result;
 }
 
-// x += alpha p; r -= alpha A p; z = M^-1 r; partial sums of r.r and r.z.
-__global__ void updateKernel(int n, const SolverScalars* s, double* x, double* r, const double* p, const double* q,
-                             const double* inverseDiagonal, double* z, double* partials) {
-  if (s->done) return;
+__global__ void sumKernel(const double* partials, int count, double* total) {
+  const double s = sumOfPartials(partials, count);
+  if (threadIdx.x == 0) *total = s;
+}
+
+// alpha = r.z / p.Ap; x += alpha p; r -= alpha A p; z = M^-1 r; partial sums of r.r and r.z.
+__global__ void updateKernel(PcgArrays a, int slot) {
+  const IterationState current = a.scalars->state[slot];
+  if (current.done) return;
+  const double alpha = current.rz / sumOfPartials(a.partials + pApSegment, a.blocks);
   __shared__ typename BlockSum::TempStorage storage;
-  const double alpha = s->alpha;
   double rr = 0.0, rz = 0.0;
-  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
-    x[i] += alpha * p[i];
-    const double ri = r[i] - alpha * q[i];
-    const double zi = inverseDiagonal[i] * ri;
-    r[i] = ri;
-    z[i] = zi;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < a.n; i += gridDim.x * blockDim.x) {
+    a.x[i] += alpha * a.p[i];
+    const double ri = a.r[i] - alpha * a.q[i];
+    const double zi = a.inverseDiagonal[i] * ri;
+    a.r[i] = ri;
+    a.z[i] = zi;
     rr += ri * ri;
     rz += ri * zi;
   }
@@ -103,30 +129,46 @@ __global__ void updateKernel(int n, const SolverScalars* s, double* x, double* r
   __syncthreads();
   const double rzTotal = BlockSum(storage).Sum(rz);
   if (threadIdx.x == 0) {
-    partials[blockIdx.x] = rrTotal;
-    partials[maxReductionBlocks + blockIdx.x] = rzTotal;
+    a.partials[rrSegment + blockIdx.x] = rrTotal;
+    a.partials[rzSegment + blockIdx.x] = rzTotal;
   }
 }
 
-__global__ void directionKernel(int n, const SolverScalars* s, const double* z, double* p) {
-  if (s->done) return;
-  const double beta = s->beta;
-  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) p[i] = z[i] + beta * p[i];
+// After the residual update: stop when |r|^2 < threshold (the iteration count is that of Eigen:
+// the iteration that converges is not counted), else beta = (r.z)_new / (r.z)_old and p = z + beta p.
+// Every block takes the same decision from the same sums; block 0 alone writes the next state.
+__global__ void directionKernel(PcgArrays a, int slot) {
+  const IterationState current = a.scalars->state[slot];
+  IterationState& next = a.scalars->state[slot ^ 1];
+  const bool writesNext = blockIdx.x == 0 && threadIdx.x == 0;
+  if (current.done) {
+    if (writesNext) next = current;  // carries the flag and the count to the slot read next
+    return;
+  }
+  const double rr = sumOfPartials(a.partials + rrSegment, a.blocks);
+  const double rz = sumOfPartials(a.partials + rzSegment, a.blocks);
+  const bool converged = rr < a.scalars->threshold;
+  if (writesNext)
+    next = converged ? IterationState{current.rz, 1, current.iterations}
+                     : IterationState{rz, 0, current.iterations + 1};
+  if (converged) return;
+  const double beta = rz / current.rz;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < a.n; i += gridDim.x * blockDim.x)
+    a.p[i] = a.z[i] + beta * a.p[i];
 }
 
 // z = M^-1 r, p = z, partial sums of r.z.
-__global__ void startKernel(int n, const double* r, const double* inverseDiagonal, double* z, double* p,
-                            double* partials) {
+__global__ void startKernel(PcgArrays a) {
   __shared__ typename BlockSum::TempStorage storage;
   double rz = 0.0;
-  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
-    const double zi = inverseDiagonal[i] * r[i];
-    z[i] = zi;
-    p[i] = zi;
-    rz += r[i] * zi;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < a.n; i += gridDim.x * blockDim.x) {
+    const double zi = a.inverseDiagonal[i] * a.r[i];
+    a.z[i] = zi;
+    a.p[i] = zi;
+    rz += a.r[i] * zi;
   }
   const double total = BlockSum(storage).Sum(rz);
-  if (threadIdx.x == 0) partials[blockIdx.x] = total;
+  if (threadIdx.x == 0) a.partials[rzSegment + blockIdx.x] = total;
 }
 
 // Jacobi as Eigen's DiagonalPreconditioner (1 where the diagonal is missing or zero); identity for none.
@@ -141,15 +183,44 @@ __global__ void inverseDiagonalKernel(int rows, const int* offsets, const int* c
   inverseDiagonal[r] = inverse;
 }
 
+// y = alpha A x + beta y, and the buffer it needs.
+void multiply(cusparseHandle_t handle, cusparseSpMatDescr_t matrix, double alpha, cusparseDnVecDescr_t x,
+              double beta, cusparseDnVecDescr_t y, void* buffer) {
+  MPS_CUSPARSE_CHECK(cusparseSpMV(handle, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, x, &beta, y, CUDA_R_64F,
+                                  CUSPARSE_SPMV_CSR_ALG1, buffer));
+}
+std::size_t multiplyBufferBytes(cusparseHandle_t handle, cusparseSpMatDescr_t matrix, double alpha,
+                                cusparseDnVecDescr_t x, double beta, cusparseDnVecDescr_t y) {
+  std::size_t bytes = 0;
+  MPS_CUSPARSE_CHECK(cusparseSpMV_bufferSize(handle, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, x, &beta, y,
+                                             CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG1, &bytes));
+  return bytes;
+}
+
 }  // namespace
 
+SpmvDescriptors::~SpmvDescriptors() {
+  for (cusparseDnVecDescr_t vector : {direction, product, solution, residual})
+    if (vector) MPS_RELEASE_CHECK(cusparseDestroyDnVec(vector));
+  if (matrix) MPS_RELEASE_CHECK(cusparseDestroySpMat(matrix));
+}
+
 CudaPressureSolver::CudaPressureSolver(const LinearSolverSettings& settings) : settings_(settings) {
-  cusparseHandle_t handle = nullptr;
-  MPS_CUSPARSE_CHECK(cusparseCreate(&handle));
-  handle_ = handle;
-  scalars_.resize(1);
-  hostScalars_.resize(1);
-  partials_.resize(2 * maxReductionBlocks);
+  try {
+    cudaStream_t stream = nullptr;
+    MPS_CUDA_CHECK(cudaStreamCreate(&stream));  // blocking, so that it orders against the default stream
+    stream_ = stream;
+    cusparseHandle_t handle = nullptr;
+    MPS_CUSPARSE_CHECK(cusparseCreate(&handle));
+    handle_ = handle;
+    MPS_CUSPARSE_CHECK(cusparseSetStream(handle_, stream_));
+    scalars_.resize(1);
+    hostScalars_.resize(1);
+    partials_.resize(3 * maxReductionBlocks);
+  } catch (...) {
+    release();
+    throw;
+  }
   if (settings_.preconditioner == PreconditionerType::DIC)
     std::cerr << "Note: preconditioner DIC is not available on the GPU; the GPU solve uses diagonal (Jacobi)\n";
   if (settings_.solver == LinearSolverType::BiCGStab)
@@ -157,8 +228,15 @@ CudaPressureSolver::CudaPressureSolver(const LinearSolverSettings& settings) : s
                  "not BiCGStab\n";
 }
 
-CudaPressureSolver::~CudaPressureSolver() {
-  if (handle_) cusparseDestroy(handle_);
+CudaPressureSolver::~CudaPressureSolver() { release(); }
+
+void CudaPressureSolver::release() noexcept {
+  if (iterationGraph_) MPS_RELEASE_CHECK(cudaGraphExecDestroy(iterationGraph_));
+  if (handle_) MPS_RELEASE_CHECK(cusparseDestroy(handle_));
+  if (stream_) MPS_RELEASE_CHECK(cudaStreamDestroy(stream_));
+  iterationGraph_ = nullptr;
+  handle_ = nullptr;
+  stream_ = nullptr;
 }
 
 void CudaPressureSolver::resizeRows(int rows) {
@@ -174,15 +252,92 @@ void CudaPressureSolver::resizeNonZeros(int nonZeros) {
   values_.resize(nonZeros);
 }
 
+PcgArrays CudaPressureSolver::pcgArrays() {
+  return {.n = rows_,
+          .blocks = reductionBlocks(rows_),
+          .x = solution_.data(),
+          .r = residual_.data(),
+          .z = preconditioned_.data(),
+          .p = direction_.data(),
+          .q = product_.data(),
+          .inverseDiagonal = inverseDiagonal_.data(),
+          .partials = partials_.data(),
+          .scalars = scalars_.data()};
+}
+
+CudaPressureSolver::GraphKey CudaPressureSolver::graphKey() const {
+  return {rows_,
+          nonZeros_,
+          {rowOffsets_.data(), columns_.data(), values_.data(), solution_.data(), residual_.data(),
+           preconditioned_.data(), direction_.data(), product_.data(), inverseDiagonal_.data(), partials_.data(),
+           scalars_.data(), spmvBuffer_.data()}};
+}
+
+const SolverScalars& CudaPressureSolver::readScalars() {
+  MPS_CUDA_CHECK(cudaMemcpyAsync(hostScalars_.data(), scalars_.data(), sizeof(SolverScalars), cudaMemcpyDeviceToHost,
+                                 stream_));
+  MPS_CUDA_CHECK(cudaStreamSynchronize(stream_));
+  return *hostScalars_.data();
+}
+
 double CudaPressureSolver::sumOfProducts(const double* a, const double* b) {
   const int blocks = reductionBlocks(rows_);
-  productPartialsKernel<<<blocks, blockSize>>>(rows_, a, b, nullptr, partials_.data());
+  productPartialsKernel<<<blocks, blockSize, 0, stream_>>>(rows_, a, b, nullptr, partials_.data());
   MPS_KERNEL_CHECK(productPartialsKernel);
-  plainSumKernel<<<1, blockSize>>>(partials_.data(), blocks, scalars_.data());
-  MPS_KERNEL_CHECK(plainSumKernel);
-  SolverScalars s;
-  copyToHost(&s, scalars_.data(), sizeof s);
-  return s.sum;
+  sumKernel<<<1, blockSize, 0, stream_>>>(partials_.data(), blocks, &scalars_.data()->sum);
+  MPS_KERNEL_CHECK(sumKernel);
+  return readScalars().sum;
+}
+
+double CudaPressureSolver::residualNorm2(const SpmvDescriptors& spmv) {
+  MPS_CUDA_CHECK(cudaMemcpyAsync(residual_.data(), rhs_.data(), rows_ * sizeof(double), cudaMemcpyDeviceToDevice,
+                                 stream_));
+  multiply(handle_, spmv.matrix, -1.0, spmv.solution, 1.0, spmv.residual, spmvBuffer_.data());
+  return sumOfProducts(residual_.data(), residual_.data());
+}
+
+// `count` iterations, the first of them even, queued on the solver's stream (or captured from it).
+void CudaPressureSolver::enqueueIterations(int count, const SpmvDescriptors& spmv) {
+  const PcgArrays a = pcgArrays();
+  for (int k = 0; k < count; ++k) {
+    const int slot = k % 2;
+    multiply(handle_, spmv.matrix, 1.0, spmv.direction, 0.0, spmv.product, spmvBuffer_.data());
+    productPartialsKernel<<<a.blocks, blockSize, 0, stream_>>>(a.n, a.p, a.q, &a.scalars->state[slot].done,
+                                                               a.partials + pApSegment);
+    MPS_KERNEL_CHECK(productPartialsKernel);
+    updateKernel<<<a.blocks, blockSize, 0, stream_>>>(a, slot);
+    MPS_KERNEL_CHECK(updateKernel);
+    directionKernel<<<a.blocks, blockSize, 0, stream_>>>(a, slot);
+    MPS_KERNEL_CHECK(directionKernel);
+  }
+}
+
+// Captures checkInterval iterations into iterationGraph_, unless the graph captured before still fits.
+void CudaPressureSolver::prepareIterationGraph(const SpmvDescriptors& spmv) {
+  const GraphKey key = graphKey();
+  if (iterationGraph_ && key == graphKey_) return;
+  if (iterationGraph_) {
+    MPS_CUDA_CHECK(cudaGraphExecDestroy(iterationGraph_));
+    iterationGraph_ = nullptr;
+  }
+  cudaGraph_t graph = nullptr;
+  MPS_CUDA_CHECK(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal));
+  try {
+    enqueueIterations(checkInterval, spmv);
+  } catch (...) {
+    // Leave capture mode, so that the stream stays usable. Ending an invalidated capture fails by
+    // design; that status is dropped, since the error being thrown already says what went wrong.
+    if (cudaStreamEndCapture(stream_, &graph) == cudaSuccess) MPS_RELEASE_CHECK(cudaGraphDestroy(graph));
+    static_cast<void>(cudaGetLastError());
+    throw;
+  }
+  MPS_CUDA_CHECK(cudaStreamEndCapture(stream_, &graph));
+  struct GraphOwner {  // the executable graph does not need the captured one
+    cudaGraph_t graph;
+    ~GraphOwner() { MPS_RELEASE_CHECK(cudaGraphDestroy(graph)); }
+  } owner{graph};
+  MPS_CUDA_CHECK(cudaGraphInstantiate(&iterationGraph_, graph, 0));
+  graphKey_ = key;
 }
 
 LinearSolveReport CudaPressureSolver::solve() {
@@ -190,85 +345,66 @@ LinearSolveReport CudaPressureSolver::solve() {
   report.unknowns = rows_;
   if (rows_ == 0) return report;
   const int n = rows_;
-  const int blocks = reductionBlocks(n);
-
-  cusparseSpMatDescr_t matrix = nullptr;
-  MPS_CUSPARSE_CHECK(cusparseCreateCsr(&matrix, n, n, nonZeros_, rowOffsets_.data(), columns_.data(), values_.data(),
-                                       CUSPARSE_INDEX_32I, CUSPARSE_INDEX_32I, CUSPARSE_INDEX_BASE_ZERO, CUDA_R_64F));
-  struct MatrixGuard {
-    cusparseSpMatDescr_t m;
-    ~MatrixGuard() { cusparseDestroySpMat(m); }
-  } guard{matrix};
-  // y = alpha A x + beta y
-  auto multiply = [&](const double* x, double* y, double alpha, double beta) {
-    cusparseDnVecDescr_t vx = nullptr, vy = nullptr;
-    MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&vx, n, const_cast<double*>(x), CUDA_R_64F));
-    MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&vy, n, y, CUDA_R_64F));
-    std::size_t bytes = 0;
-    MPS_CUSPARSE_CHECK(cusparseSpMV_bufferSize(handle_, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, vx, &beta, vy,
-                                               CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG1, &bytes));
-    if (bytes > spmvBuffer_.size()) spmvBuffer_.resize(bytes);
-    MPS_CUSPARSE_CHECK(cusparseSpMV(handle_, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, vx, &beta, vy,
-                                    CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG1, spmvBuffer_.data()));
-    MPS_CUSPARSE_CHECK(cusparseDestroyDnVec(vx));
-    MPS_CUSPARSE_CHECK(cusparseDestroyDnVec(vy));
-  };
-  auto residualNorm2 = [&] {  // |b - A x|^2 into residual_
-    copyOnDevice(residual_.data(), rhs_.data(), n * sizeof(double));
-    multiply(solution_.data(), residual_.data(), -1.0, 1.0);
-    return sumOfProducts(residual_.data(), residual_.data());
-  };
 
   const double bNorm = std::sqrt(sumOfProducts(rhs_.data(), rhs_.data()));
   if (bNorm == 0.0) {
-    fillBytes(solution_.data(), 0, n * sizeof(double));
+    MPS_CUDA_CHECK(cudaMemsetAsync(solution_.data(), 0, n * sizeof(double), stream_));
     return report;
   }
-  report.initialResidual = std::sqrt(residualNorm2()) / bNorm;
+
+  SpmvDescriptors spmv;
+  MPS_CUSPARSE_CHECK(cusparseCreateCsr(&spmv.matrix, n, n, nonZeros_, rowOffsets_.data(), columns_.data(),
+                                       values_.data(), CUSPARSE_INDEX_32I, CUSPARSE_INDEX_32I,
+                                       CUSPARSE_INDEX_BASE_ZERO, CUDA_R_64F));
+  MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&spmv.direction, n, direction_.data(), CUDA_R_64F));
+  MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&spmv.product, n, product_.data(), CUDA_R_64F));
+  MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&spmv.solution, n, solution_.data(), CUDA_R_64F));
+  MPS_CUSPARSE_CHECK(cusparseCreateDnVec(&spmv.residual, n, residual_.data(), CUDA_R_64F));
+  const std::size_t bytes =
+      std::max(multiplyBufferBytes(handle_, spmv.matrix, 1.0, spmv.direction, 0.0, spmv.product),
+               multiplyBufferBytes(handle_, spmv.matrix, -1.0, spmv.solution, 1.0, spmv.residual));
+  if (bytes > spmvBuffer_.size()) spmvBuffer_.resize(bytes);
+
+  report.initialResidual = std::sqrt(residualNorm2(spmv)) / bNorm;
   const double tolerance = std::max(settings_.tolerance, settings_.relTol * report.initialResidual);
   if (report.initialResidual <= tolerance) {
     report.finalResidual = report.initialResidual;
     return report;
   }
 
-  inverseDiagonalKernel<<<blocksFor(n), blockSize>>>(n, rowOffsets_.data(), columns_.data(), values_.data(),
-                                                     settings_.preconditioner == PreconditionerType::none,
-                                                     inverseDiagonal_.data());
+  const PcgArrays a = pcgArrays();
+  inverseDiagonalKernel<<<blocksFor(n), blockSize, 0, stream_>>>(
+      n, rowOffsets_.data(), columns_.data(), values_.data(), settings_.preconditioner == PreconditionerType::none,
+      inverseDiagonal_.data());
   MPS_KERNEL_CHECK(inverseDiagonalKernel);
-  SolverScalars start;
+  SolverScalars& start = *hostScalars_.data();  // pinned, and not read back before this copy is done
+  start = SolverScalars{};
   start.threshold = std::max(tolerance * tolerance * bNorm * bNorm, DBL_MIN);
-  copyToDevice(scalars_.data(), &start, sizeof start);
-  startKernel<<<blocks, blockSize>>>(n, residual_.data(), inverseDiagonal_.data(), preconditioned_.data(),
-                                     direction_.data(), partials_.data());
+  MPS_CUDA_CHECK(cudaMemcpyAsync(a.scalars, &start, sizeof start, cudaMemcpyHostToDevice, stream_));
+  startKernel<<<a.blocks, blockSize, 0, stream_>>>(a);
   MPS_KERNEL_CHECK(startKernel);
-  initialProductKernel<<<1, blockSize>>>(partials_.data(), blocks, scalars_.data());
-  MPS_KERNEL_CHECK(initialProductKernel);
+  sumKernel<<<1, blockSize, 0, stream_>>>(a.partials + rzSegment, a.blocks, &a.scalars->state[0].rz);
+  MPS_KERNEL_CHECK(sumKernel);
 
-  SolverScalars& seen = *hostScalars_.data();
-  seen.done = 0;
-  for (int it = 0; it < settings_.maxIter; ++it) {
-    multiply(direction_.data(), product_.data(), 1.0, 0.0);
-    productPartialsKernel<<<blocks, blockSize>>>(n, direction_.data(), product_.data(), scalars_.data(),
-                                                 partials_.data());
-    MPS_KERNEL_CHECK(productPartialsKernel);
-    alphaKernel<<<1, blockSize>>>(partials_.data(), blocks, scalars_.data());
-    MPS_KERNEL_CHECK(alphaKernel);
-    updateKernel<<<blocks, blockSize>>>(n, scalars_.data(), solution_.data(), residual_.data(), direction_.data(),
-                                        product_.data(), inverseDiagonal_.data(), preconditioned_.data(),
-                                        partials_.data());
-    MPS_KERNEL_CHECK(updateKernel);
-    convergenceKernel<<<1, blockSize>>>(partials_.data(), blocks, scalars_.data(), it);
-    MPS_KERNEL_CHECK(convergenceKernel);
-    directionKernel<<<blocks, blockSize>>>(n, scalars_.data(), preconditioned_.data(), direction_.data());
-    MPS_KERNEL_CHECK(directionKernel);
-    if ((it + 1) % checkInterval == 0 || it + 1 == settings_.maxIter) {
-      MPS_CUDA_CHECK(cudaMemcpyAsync(&seen, scalars_.data(), sizeof seen, cudaMemcpyDeviceToHost));
-      MPS_CUDA_CHECK(cudaStreamSynchronize(nullptr));
-      if (seen.done) break;
-    }
+  // Whole graphs while they fit in maxIter, then the rest launched directly; each is followed by a
+  // look at the state it leaves (in slot `queued % 2`, since every launch starts on an even iteration).
+  const int maxIter = settings_.maxIter;
+  const int graphLaunches = std::max(0, maxIter) / checkInterval;
+  if (graphLaunches > 0) prepareIterationGraph(spmv);
+  int queued = 0;
+  IterationState seen;
+  for (int g = 0; g < graphLaunches && !seen.done; ++g) {
+    MPS_CUDA_CHECK(cudaGraphLaunch(iterationGraph_, stream_));
+    queued += checkInterval;
+    seen = readScalars().state[queued % 2];
   }
-  report.iterations = seen.done ? seen.iterations : settings_.maxIter;
-  report.finalResidual = std::sqrt(residualNorm2()) / bNorm;
+  if (!seen.done && queued < maxIter) {
+    enqueueIterations(maxIter - queued, spmv);
+    queued = maxIter;
+    seen = readScalars().state[queued % 2];
+  }
+  report.iterations = seen.done ? seen.iterations : maxIter;
+  report.finalResidual = std::sqrt(residualNorm2(spmv)) / bNorm;
   report.converged = seen.done && report.finalResidual <= tolerance * (1.0 + 1e-6);
   return report;
 }

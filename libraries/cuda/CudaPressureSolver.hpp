@@ -6,17 +6,36 @@
 // recursive residual, the final residual |b - Ax|/|b| recomputed. The scalars of the iteration stay
 // on the device; the host looks at the convergence flag every `checkInterval` iterations only, and
 // iterations after convergence are skipped by the kernels themselves, so the reported count is exact.
+//
+// The pressure systems are small (thousands of unknowns), so an iteration costs what its launches
+// cost, not what its kernels do. Hence: one SpMV and three kernels per iteration (each block sums
+// the few partial sums itself and derives alpha, beta and convergence, instead of a one-block kernel
+// per scalar); the cuSPARSE descriptors and SpMV buffer set up once per solve; and `checkInterval`
+// iterations captured once into a CUDA graph and replayed, so that the host makes one launch per
+// chunk. The graph is captured again only when something baked into it changes (the size, the
+// number of entries, an array that moved when it grew).
+//
+// Streams: the solve runs on a stream of its own (graphs cannot be captured on the default stream).
+// It is a blocking stream, so the legacy default stream that the rest of the backend uses orders
+// against it both ways: the assembly queued before solve() finishes before the solve starts, and
+// work queued after it waits for the solve.
 //   preconditioner diagonal: Jacobi; none: identity; DIC: not available on the GPU, Jacobi instead.
 //   solver BiCGStab: the matrix is symmetric positive definite, so PCG is used (said once).
 #include "cuda/DeviceBuffer.hpp"
 #include "mps/Backend.hpp"
 #include "mps/MethodSettings.hpp"
 
+#include <array>
+
 struct cusparseContext;
+struct CUstream_st;
+struct CUgraphExec_st;
 
 namespace mps::cuda {
 
-struct SolverScalars;  // device-side scalars of the iteration (CudaPressureSolver.cu)
+struct SolverScalars;    // device-side scalars of the iteration (CudaPressureSolver.cu)
+struct PcgArrays;        // the device arrays the iteration kernels take (CudaPressureSolver.cu)
+struct SpmvDescriptors;  // the cuSPARSE descriptors of one solve (CudaPressureSolver.cu)
 
 class CudaPressureSolver {
  public:
@@ -44,13 +63,32 @@ class CudaPressureSolver {
   LinearSolveReport solve();
   std::size_t memoryBytes() const;
 
+  // Iterations per captured graph, and so between two looks at the convergence flag. Even, so that
+  // every graph launch starts on the same parity of the iteration (the device state is two-slot).
   static constexpr int checkInterval = 10;
 
  private:
+  // What a captured iteration graph has baked into its nodes: sizes and device addresses.
+  struct GraphKey {
+    int rows = 0, nonZeros = 0;
+    std::array<const void*, 12> arrays{};
+    bool operator==(const GraphKey&) const = default;
+  };
+
+  void release() noexcept;  // the graph, the cuSPARSE handle and the stream; also when construction fails
+  PcgArrays pcgArrays();
+  GraphKey graphKey() const;
+  const SolverScalars& readScalars();                      // waits for the solver's stream
   double sumOfProducts(const double* a, const double* b);  // a . b over the rows, read back to the host
+  double residualNorm2(const SpmvDescriptors& spmv);       // |b - A x|^2, leaving b - A x in the residual
+  void enqueueIterations(int count, const SpmvDescriptors& spmv);
+  void prepareIterationGraph(const SpmvDescriptors& spmv);
 
   LinearSolverSettings settings_;
   cusparseContext* handle_ = nullptr;
+  CUstream_st* stream_ = nullptr;
+  CUgraphExec_st* iterationGraph_ = nullptr;  // checkInterval iterations, captured for graphKey_
+  GraphKey graphKey_;
   int rows_ = 0, nonZeros_ = 0;
   DeviceBuffer<int> rowOffsets_{"pressure matrix row offsets"}, columns_{"pressure matrix columns"};
   DeviceBuffer<double> values_{"pressure matrix values"}, rhs_{"pressure right-hand side"},
