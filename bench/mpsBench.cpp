@@ -3,7 +3,7 @@
 // names (the step sequence of mps/StepSequence.hpp), and writes one table row per run.
 //
 //   mpsBench [-steps N] [-cpuBudget SECONDS] [-series paper|2d|3d|all] [-out FILE] [-noGpu] [-noCpu]
-//            [-gpuOrder byCell|input|both]
+//            [-gpuOrder byCell|input|both] [-gpuSmallSolver auto|on|off|both]
 //
 // Series (l0 = 0.01 m, dt = 1e-3 s fixed, defaults of MethodSettings.hpp, rho 1000, nu 1e-6):
 //   paper  the paper's 2D dam breaks: water column L = H = 0.3 .. 0.7 m on a floor of 4L
@@ -11,6 +11,10 @@
 //   3d     3D size series, L = H = 0.2 .. 1.3 m, depth L/2 (4 k .. 1.1 M fluid particles)
 // -gpuOrder: how the GPU stores the particles (CudaBackend.hpp): sorted by cell (the solver's way,
 // the default), in input order, or both, one row each (the rows of the input order say so).
+// -gpuSmallSolver: which GPU PCG solves (CudaPressureSolver.hpp): by size (auto, the default: one
+// launch of a single block up to singleBlockPcgMaxRows rows, the multi-kernel loop above), the
+// single block at every size (on), the multi-kernel loop at every size (off), or both (on and off,
+// one row each, marked "PCG 1 block" and "PCG kernels"), so that the two compare in one run.
 // A CPU run whose time, estimated from the last CPU run of the same thread count, exceeds
 // -cpuBudget seconds (default 600) is skipped and listed as such.
 #include "DamBreakParticles.hpp"
@@ -51,6 +55,7 @@ struct Options {
   bool gpu = true;
   bool cpu = true;
   std::string gpuOrder = "byCell";
+  std::string gpuSmallSolver = "auto";
 };
 
 struct Case {
@@ -181,11 +186,18 @@ void runCase(const Case& c, const Options& o, std::map<int, double>& cpuSecondsP
     for (const cuda::ParticleOrder order : {cuda::ParticleOrder::byCell, cuda::ParticleOrder::input}) {
       const bool input = order == cuda::ParticleOrder::input;
       if (o.gpuOrder != "both" && o.gpuOrder != (input ? "input" : "byCell")) continue;
-      cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver, order);
-      Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
-      row.device = cuda::deviceName() + (input ? " input order" : "");
-      row.threads = 0;
-      emit(row);
+      for (const std::string solver : {"auto", "on", "off"}) {
+        if (o.gpuSmallSolver == "both" ? solver == "auto" : o.gpuSmallSolver != solver) continue;
+        cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver, order);
+        gpu.pressureSolver().setSmallSystemPath(solver == "on"    ? cuda::SmallSystemPath::singleBlock
+                                                : solver == "off" ? cuda::SmallSystemPath::multiKernel
+                                                                  : cuda::SmallSystemPath::automatic);
+        Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
+        row.device = cuda::deviceName() + (input ? " input order" : "") +
+                     (solver == "on" ? " PCG 1 block" : solver == "off" ? " PCG kernels" : "");
+        row.threads = 0;
+        emit(row);
+      }
     }
   }
 #endif
@@ -234,14 +246,18 @@ Options parse(int argc, char* argv[]) {
     else if (arg == "-noGpu") o.gpu = false;
     else if (arg == "-noCpu") o.cpu = false;
     else if (arg == "-gpuOrder") o.gpuOrder = value();
+    else if (arg == "-gpuSmallSolver") o.gpuSmallSolver = value();
     else throw Error("unknown option " + arg +
                      " (options: -steps N -cpuBudget SECONDS -series paper|2d|3d|all -out FILE -noGpu -noCpu "
-                     "-gpuOrder byCell|input|both)");
+                     "-gpuOrder byCell|input|both -gpuSmallSolver auto|on|off|both)");
   }
   if (o.steps < 1) throw Error("option -steps: must be >= 1");
   if (cases(o.series).empty()) throw Error("option -series: '" + o.series + "' is not one of: paper 2d 3d all");
   if (o.gpuOrder != "byCell" && o.gpuOrder != "input" && o.gpuOrder != "both")
     throw Error("option -gpuOrder: '" + o.gpuOrder + "' is not one of: byCell input both");
+  if (o.gpuSmallSolver != "auto" && o.gpuSmallSolver != "on" && o.gpuSmallSolver != "off" &&
+      o.gpuSmallSolver != "both")
+    throw Error("option -gpuSmallSolver: '" + o.gpuSmallSolver + "' is not one of: auto on off both");
   return o;
 }
 

@@ -69,6 +69,9 @@ class CudaBackend final : public Backend<D> {
   // Device bytes a case of n particles is expected to need (checked against the free memory).
   std::size_t estimatedBytes(std::size_t n) const;
 
+  // The pressure solver, for benchmarks and tests that choose its path (setSmallSystemPath).
+  CudaPressureSolver& pressureSolver() { return solver_; }
+
  private:
   int size() const { return static_cast<int>(x_.size()); }
   void storeByCell();  // sorts by cell and gathers every array whose contents outlive a stage

@@ -186,6 +186,13 @@ double CudaPressureSolver::sumOfProducts(const double* a, const double* b) {
 }
 
 LinearSolveReport CudaPressureSolver::solve() {
+  lastSolveUsedSingleBlock_ = smallSystemPath_ == SmallSystemPath::singleBlock ||
+                              (smallSystemPath_ == SmallSystemPath::automatic && rows_ <= singleBlockPcgMaxRows);
+  if (lastSolveUsedSingleBlock_)
+    return singleBlock_.solve({rows_, nonZeros_, rowOffsets_.data(), columns_.data(), values_.data(), rhs_.data(),
+                               solution_.data(), residual_.data(), preconditioned_.data(), direction_.data(),
+                               product_.data(), inverseDiagonal_.data()},
+                              settings_);
   LinearSolveReport report;
   report.unknowns = rows_;
   if (rows_ == 0) return report;
@@ -276,7 +283,7 @@ LinearSolveReport CudaPressureSolver::solve() {
 std::size_t CudaPressureSolver::memoryBytes() const {
   return rowOffsets_.bytes() + columns_.bytes() + values_.bytes() + rhs_.bytes() + solution_.bytes() +
          residual_.bytes() + preconditioned_.bytes() + direction_.bytes() + product_.bytes() +
-         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes();
+         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes() + singleBlock_.memoryBytes();
 }
 
 }  // namespace mps::cuda

@@ -8,7 +8,10 @@
 // iterations after convergence are skipped by the kernels themselves, so the reported count is exact.
 //   preconditioner diagonal: Jacobi; none: identity; DIC: not available on the GPU, Jacobi instead.
 //   solver BiCGStab: the matrix is symmetric positive definite, so PCG is used (said once).
+// Systems of at most singleBlockPcgMaxRows rows are solved in one launch instead (SingleBlockPcg.hpp:
+// the same algorithm and report), unless setSmallSystemPath says otherwise.
 #include "cuda/DeviceBuffer.hpp"
+#include "cuda/SingleBlockPcg.hpp"
 #include "mps/Backend.hpp"
 #include "mps/MethodSettings.hpp"
 
@@ -17,6 +20,10 @@ struct cusparseContext;
 namespace mps::cuda {
 
 struct SolverScalars;  // device-side scalars of the iteration (CudaPressureSolver.cu)
+
+// Which PCG solves: by size (the default), or one path at every size (benchmarks and tests compare
+// the two; singleBlock above the threshold is slow, but tells where the threshold should be).
+enum class SmallSystemPath { automatic, singleBlock, multiKernel };
 
 class CudaPressureSolver {
  public:
@@ -44,6 +51,10 @@ class CudaPressureSolver {
   LinearSolveReport solve();
   std::size_t memoryBytes() const;
 
+  void setSmallSystemPath(SmallSystemPath path) { smallSystemPath_ = path; }
+  SmallSystemPath smallSystemPath() const { return smallSystemPath_; }
+  bool lastSolveUsedSingleBlock() const { return lastSolveUsedSingleBlock_; }
+
   static constexpr int checkInterval = 10;
 
  private:
@@ -60,6 +71,9 @@ class CudaPressureSolver {
   DeviceBuffer<SolverScalars> scalars_{"PCG scalars"};
   PinnedBuffer<SolverScalars> hostScalars_{"PCG scalars (host)"};
   DeviceBuffer<unsigned char> spmvBuffer_{"cuSPARSE SpMV buffer"};
+  SingleBlockPcg singleBlock_;
+  SmallSystemPath smallSystemPath_ = SmallSystemPath::automatic;
+  bool lastSolveUsedSingleBlock_ = false;
 };
 
 }  // namespace mps::cuda
