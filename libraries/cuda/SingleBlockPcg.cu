@@ -170,8 +170,8 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
       a.product[row] = ap;
       pq += a.direction[row] * ap;
     });
-    // Barrier A (slot 0, last read before barrier 2 or barrier B): A p visible to the owners; every
-    // group's reads of p and x are done.
+    // Barrier A (slot 0, last read right after barrier 1 or the last barrier A, with barrier 2 or B
+    // since): A p visible to the owners; every group's reads of p and x are done.
     pq = blockSum(pq, sums[0]);
     const double alpha = rz / pq;
 
@@ -186,8 +186,8 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
       rrNew += ri * ri;
       rzNew += ri * zi;
     }
-    // Barrier B (slots 1 and 2, last read before barrier 3 or barrier C, then barrier A): x visible
-    // to every group (the final residual).
+    // Barrier B (slots 1 and 2, last read right after barriers 2 and 3 or after the last barrier B,
+    // with barrier A, and C, since): x visible to every group (the final residual).
     blockSum2(rrNew, rzNew, sums[1], sums[2]);
     if (rrNew < threshold) {  // the same in every thread: the whole block leaves
       converged = true;
@@ -201,7 +201,8 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
   }
 
   // The final residual |b - A x|, recomputed. x was last written before barrier B (left after it)
-  // or barrier C; slot 0 was last read before barrier B (or, with maxIter 0, barrier 2).
+  // or barrier C; slot 0 was last read right after barrier A (or, with maxIter 0, barrier 1), with
+  // barrier B (or 2) since.
   double rf = 0.0;
   forEachRowProduct<Lanes>(a, a.solution, [&](int row, double ax) {
     const double ri = a.rightHandSide[row] - ax;

@@ -79,7 +79,7 @@ HostSystem gridLaplacian(int rows, int width, double radius) {
 }
 
 // The pressure equation of the first step of a 2D dam break (a 40 x 60 l0 column in an 80 l0 tank,
-// fluid perturbed), assembled by the CPU backend: some 2,000 unknowns, ~20 nonzeros a row.
+// fluid perturbed), assembled by the CPU backend: about 2,000 unknowns, ~23 nonzeros a row.
 HostSystem damBreakPressureSystem() {
   MethodSettings settings;
   settings.dimension = 2;
