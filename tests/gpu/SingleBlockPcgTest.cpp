@@ -207,6 +207,16 @@ TEST_CASE("the single-block PCG solves grid Laplacians as the multi-kernel path 
   requireAllThreeAgree(gridLaplacian(1, 1, 3.1), tightSettings());
 }
 
+TEST_CASE("the single-block PCG gives the same bits on every run", "[gpu][pcg]") {
+  // Its sums run in a fixed order (no atomics), so a repeated solve repeats every rounding.
+  const HostSystem s = gridLaplacian(5000, 70, 3.1);
+  const Solve first = solveOnGpu(s, tightSettings(), cuda::SmallSystemPath::singleBlock);
+  const Solve second = solveOnGpu(s, tightSettings(), cuda::SmallSystemPath::singleBlock);
+  REQUIRE(first.report.iterations == second.report.iterations);
+  REQUIRE(first.report.finalResidual == second.report.finalResidual);
+  REQUIRE(first.x == second.x);
+}
+
 TEST_CASE(
     "the single-block PCG solves a dam break's pressure equation as the multi-kernel path and the CPU do",
     "[gpu][pcg]") {
