@@ -230,11 +230,23 @@ int lanesFor(const SingleBlockPcgArrays& a) {
   return 32;
 }
 
+// The kernel needs under 1 KiB of shared memory: the rest of the SM's 256 KiB goes to L1, which
+// then holds more of the vectors (the matrix bypasses it). A hint to the driver, set once.
+template <int Lanes>
+void preferL1() {
+  MPS_CUDA_CHECK(cudaFuncSetAttribute(singleBlockPcgKernel<Lanes>, cudaFuncAttributePreferredSharedMemoryCarveout,
+                                      static_cast<int>(cudaSharedmemCarveoutMaxL1)));
+}
+
 }  // namespace
 
 SingleBlockPcg::SingleBlockPcg() {
   outcome_.resize(1);
   hostOutcome_.resize(1);
+  preferL1<4>();
+  preferL1<8>();
+  preferL1<16>();
+  preferL1<32>();
 }
 
 LinearSolveReport SingleBlockPcg::solve(const SingleBlockPcgArrays& system,
