@@ -166,13 +166,22 @@ LinearSolverSettings tightSettings(PreconditionerType preconditioner = Precondit
   return settings;
 }
 
+// Stopped by the rule (|r|^2 < tol^2 |b|^2 on the recursive residual) rather than by maxIter, with
+// the recomputed residual near the tolerance. Not the converged flag: that compares the recomputed
+// residual with tol, and where the stop lands right at tol the recomputed residual (which drifts
+// from the recursive one by rounding) can be a hair above it on one path and below on another.
+void requireStoppedByTheRule(const Solve& g, const LinearSolverSettings& settings) {
+  REQUIRE(g.report.iterations < settings.maxIter);
+  REQUIRE(g.report.finalResidual <= 1.5 * settings.tolerance);
+}
+
 void requireSameSolve(const Solve& a, const Solve& b, const std::string& what) {
   INFO(what << ": iterations " << a.report.iterations << " and " << b.report.iterations
             << ", final residuals " << a.report.finalResidual << " and " << b.report.finalResidual);
   REQUIRE(a.report.unknowns == b.report.unknowns);
-  REQUIRE(a.report.converged == b.report.converged);
   REQUIRE(std::abs(a.report.iterations - b.report.iterations) <= iterationSlack);
-  REQUIRE(a.report.initialResidual == Approx(b.report.initialResidual).epsilon(1e-10));
+  // (|b - A x0| / |b| in two summation orders; 1 from a zero start, ~1e-5 from the warm one.)
+  REQUIRE(a.report.initialResidual == Approx(b.report.initialResidual).epsilon(1e-7));
   requireClose(a.x, b.x, solutionTolerance, what + ": solution");
 }
 
@@ -183,9 +192,8 @@ void requireAllThreeAgree(const HostSystem& s, const LinearSolverSettings& setti
   const Solve cpu = solveOnCpu(s, settings);
   REQUIRE(single.singleBlock);
   REQUIRE_FALSE(multi.singleBlock);
-  REQUIRE(single.report.converged);
+  for (const Solve* g : {&single, &multi, &cpu}) requireStoppedByTheRule(*g, settings);
   REQUIRE((single.report.iterations > 0 || s.rows() == 1));  // one row: the first step is exact
-  REQUIRE(single.report.finalResidual <= settings.tolerance * (1.0 + 1e-6));
   requireSameSolve(single, multi, "single block vs multi-kernel");
   requireSameSolve(single, cpu, "single block vs CPU");
 }
@@ -253,7 +261,8 @@ TEST_CASE(
     const Solve other = solveOnGpu(
         s, settings, small ? cuda::SmallSystemPath::multiKernel : cuda::SmallSystemPath::singleBlock);
     REQUIRE(other.singleBlock == !small);
-    REQUIRE(automatic.report.converged);
+    requireStoppedByTheRule(automatic, settings);
+    requireStoppedByTheRule(other, settings);
     requireSameSolve(automatic, other, "automatic vs the other path");
     requireSameSolve(automatic, solveOnCpu(s, settings), "automatic vs CPU");
   }
