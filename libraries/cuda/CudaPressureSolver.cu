@@ -283,7 +283,8 @@ LinearSolveReport CudaPressureSolver::solve() {
 std::size_t CudaPressureSolver::memoryBytes() const {
   return rowOffsets_.bytes() + columns_.bytes() + values_.bytes() + rhs_.bytes() + solution_.bytes() +
          residual_.bytes() + preconditioned_.bytes() + direction_.bytes() + product_.bytes() +
-         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes() + singleBlock_.memoryBytes();
+         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes() +
+         singleBlock_.memoryBytes();
 }
 
 }  // namespace mps::cuda

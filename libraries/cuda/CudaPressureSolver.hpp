@@ -8,8 +8,6 @@
 // iterations after convergence are skipped by the kernels themselves, so the reported count is exact.
 //   preconditioner diagonal: Jacobi; none: identity; DIC: not available on the GPU, Jacobi instead.
 //   solver BiCGStab: the matrix is symmetric positive definite, so PCG is used (said once).
-// Systems of at most singleBlockPcgMaxRows rows are solved in one launch instead (SingleBlockPcg.hpp:
-// the same algorithm and report), unless setSmallSystemPath says otherwise.
 #include "cuda/DeviceBuffer.hpp"
 #include "cuda/SingleBlockPcg.hpp"
 #include "mps/Backend.hpp"
@@ -21,8 +19,10 @@ namespace mps::cuda {
 
 struct SolverScalars;  // device-side scalars of the iteration (CudaPressureSolver.cu)
 
-// Which PCG solves: by size (the default), or one path at every size (benchmarks and tests compare
-// the two; singleBlock above the threshold is slow, but tells where the threshold should be).
+// Which PCG solves. By size, the default: systems of at most singleBlockPcgMaxRows rows in one
+// launch (SingleBlockPcg.hpp: the same algorithm, stopping rule and report), larger ones by the
+// multi-kernel loop below. Or one path at every size: benchmarks and tests compare the two
+// (singleBlock above the threshold is slow, but tells where the threshold should be).
 enum class SmallSystemPath { automatic, singleBlock, multiKernel };
 
 class CudaPressureSolver {
@@ -51,11 +51,10 @@ class CudaPressureSolver {
   LinearSolveReport solve();
   std::size_t memoryBytes() const;
 
+  static constexpr int checkInterval = 10;
   void setSmallSystemPath(SmallSystemPath path) { smallSystemPath_ = path; }
   SmallSystemPath smallSystemPath() const { return smallSystemPath_; }
   bool lastSolveUsedSingleBlock() const { return lastSolveUsedSingleBlock_; }
-
-  static constexpr int checkInterval = 10;
 
  private:
   double sumOfProducts(const double* a, const double* b);  // a . b over the rows, read back to the host
