@@ -186,13 +186,18 @@ double CudaPressureSolver::sumOfProducts(const double* a, const double* b) {
 }
 
 LinearSolveReport CudaPressureSolver::solve() {
-  lastSolveUsedSingleBlock_ = smallSystemPath_ == SmallSystemPath::singleBlock ||
-                              (smallSystemPath_ == SmallSystemPath::automatic && rows_ <= singleBlockPcgMaxRows);
-  if (lastSolveUsedSingleBlock_)
+  lastSolvePath_ = smallSystemPath_;
+  if (lastSolvePath_ == SmallSystemPath::automatic)
+    lastSolvePath_ = rows_ <= singleBlockPcgMaxRows ? SmallSystemPath::singleBlock : SmallSystemPath::multiKernel;
+  if (lastSolvePath_ == SmallSystemPath::cooperativeGrid && !singleBlock_.cooperativeGridSupported())
+    lastSolvePath_ = SmallSystemPath::multiKernel;
+  if (lastSolvePath_ != SmallSystemPath::multiKernel)
     return singleBlock_.solve({rows_, nonZeros_, rowOffsets_.data(), columns_.data(), values_.data(), rhs_.data(),
                                solution_.data(), residual_.data(), preconditioned_.data(), direction_.data(),
                                product_.data(), inverseDiagonal_.data()},
-                              settings_);
+                              settings_,
+                              lastSolvePath_ == SmallSystemPath::cooperativeGrid ? SingleBlockPcg::Launch::cooperativeGrid
+                                                                                 : SingleBlockPcg::Launch::singleBlock);
   LinearSolveReport report;
   report.unknowns = rows_;
   if (rows_ == 0) return report;

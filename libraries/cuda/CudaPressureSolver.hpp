@@ -20,10 +20,12 @@ namespace mps::cuda {
 struct SolverScalars;  // device-side scalars of the iteration (CudaPressureSolver.cu)
 
 // Which PCG solves. By size, the default: systems of at most singleBlockPcgMaxRows rows in one
-// launch (SingleBlockPcg.hpp: the same algorithm, stopping rule and report), larger ones by the
-// multi-kernel loop below. Or one path at every size: benchmarks and tests compare the two
-// (singleBlock above the threshold is slow, but tells where the threshold should be).
-enum class SmallSystemPath { automatic, singleBlock, multiKernel };
+// launch of a single block (SingleBlockPcg.hpp: the same algorithm, stopping rule and report),
+// larger ones by the multi-kernel loop below. Or one path at every size: benchmarks and tests
+// compare them (singleBlock above the threshold is slow, but tells where the threshold should be).
+// cooperativeGrid: the same one-launch solve spread over a cooperative grid (SingleBlockPcg.hpp),
+// only when asked for so far; the multi-kernel loop where the device has no cooperative launch.
+enum class SmallSystemPath { automatic, singleBlock, cooperativeGrid, multiKernel };
 
 class CudaPressureSolver {
  public:
@@ -54,7 +56,9 @@ class CudaPressureSolver {
   static constexpr int checkInterval = 10;
   void setSmallSystemPath(SmallSystemPath path) { smallSystemPath_ = path; }
   SmallSystemPath smallSystemPath() const { return smallSystemPath_; }
-  bool lastSolveUsedSingleBlock() const { return lastSolveUsedSingleBlock_; }
+  // The path the last solve took (not automatic), and the one-launch solver (its lastBlocks()).
+  SmallSystemPath lastSolvePath() const { return lastSolvePath_; }
+  const SingleBlockPcg& oneLaunchSolver() const { return singleBlock_; }
 
  private:
   double sumOfProducts(const double* a, const double* b);  // a . b over the rows, read back to the host
@@ -72,7 +76,7 @@ class CudaPressureSolver {
   DeviceBuffer<unsigned char> spmvBuffer_{"cuSPARSE SpMV buffer"};
   SingleBlockPcg singleBlock_;
   SmallSystemPath smallSystemPath_ = SmallSystemPath::automatic;
-  bool lastSolveUsedSingleBlock_ = false;
+  SmallSystemPath lastSolvePath_ = SmallSystemPath::multiKernel;
 };
 
 }  // namespace mps::cuda

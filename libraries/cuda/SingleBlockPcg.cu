@@ -1,6 +1,10 @@
+#include "core/Error.hpp"
 #include "cuda/CudaCheck.cuh"
 #include "cuda/SingleBlockPcg.hpp"
 
+#include <cooperative_groups.h>
+
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -16,6 +20,8 @@ static_assert(warps == lanesPerWarp, "the block reductions assume 32 warps of 32
 
 struct Parameters {
   SingleBlockPcgArrays a;
+  double* spareDirection;  // p alternates between a.direction and this array (rows entries)
+  double* partials;        // the grid's block partials: 3 slots of gridDim.x (cooperative launch only)
   double tolerance;
   double relTol;
   int maxIter;
@@ -33,7 +39,7 @@ __device__ double warpSum(double v) {
 // Sum over the block, the same bits in every thread (each warp sums the same 32 partials the same
 // way), in a fixed order: deterministic. Every thread must call it. `slot` (32 doubles of shared
 // memory) is read after the barrier inside, so it must not be written again before another
-// __syncthreads: the kernel gives each reduction of a phase its own slot, and between two uses of a
+// barrier: the kernel gives each reduction of a phase its own slot, and between two uses of a
 // slot there is always at least one other barrier (see the kernel).
 __device__ double blockSum(double v, double* slot) {
   v = warpSum(v);
@@ -55,25 +61,94 @@ __device__ void blockSum2(double& a, double& b, double* slotA, double* slotB) {
   b = warpSum(slotB[threadIdx.x % lanesPerWarp]);
 }
 
-// (A x)_row for every row, `Lanes` consecutive lanes to a row (coalesced reads of the row's
-// entries), calling use(row, value) on the row's first lane. Every thread must call it: the loop
-// runs the same passes in every thread (its bound is uniform), so that all 32 lanes of each warp
-// reach every shuffle. The matrix is not written during the solve and goes through L2 only
-// (__ldcg), leaving L1 to the vectors; x may have been written by other threads of the block
-// before the last barrier, so it is read with plain loads.
-template <int Lanes, class Use>
-__device__ void forEachRowProduct(const SingleBlockPcgArrays& a, const double* x, Use&& use) {
+// The sum of the grid's block partials (count of them), in a fixed order, the same bits in every
+// thread of the grid: lane l adds partials l, l + 32, ... in turn, then the warp's butterfly; every
+// warp of every block does exactly that.
+__device__ double sumOfPartials(const double* partials, int count) {
+  double v = 0.0;
+  for (int k = threadIdx.x % lanesPerWarp; k < count; k += lanesPerWarp) v += partials[k];
+  return warpSum(v);
+}
+
+using Slots = double[3][warps];
+
+// The synchronisers: the kernel's sums over all the threads of the solve, each ending with every
+// thread holding the same bits (so that every exit the kernel takes on a sum is taken by all its
+// threads together). Each sum contains one barrier, and those are the kernel's only barriers;
+// `slot` (0..2) names the shared memory (and, for the grid, the partials) it uses, under the
+// kernel's rotation.
+
+// One block: __syncthreads, block sums.
+class OneBlock {
+ public:
+  __device__ OneBlock(Slots& shared, double*) : shared_(shared) {}
+  __device__ double sum(double v, int slot) const { return blockSum(v, shared_[slot]); }
+  __device__ void sum2(double& a, double& b, int slotA, int slotB) const {
+    blockSum2(a, b, shared_[slotA], shared_[slotB]);
+  }
+
+ private:
+  Slots& shared_;
+};
+
+// A cooperative grid: two-level sums. Each block's sum goes to partials[slot][block]; then
+// grid.sync, whose arrival is a GPU-scope release and whose wait a GPU-scope acquire between two
+// __syncthreads (cooperative_groups/details/sync.h), so that under the PTX memory model every
+// write before it, in any block, is seen by the plain loads after it, in any block (so for the
+// vectors too); then every thread adds all the partials in the same order. partials[slot] is read
+// after that barrier only and written again only at the slot's next use, with another grid barrier
+// in between (the kernel's rotation): no block overwrites a partial another still reads.
+class CooperativeGrid {
+ public:
+  __device__ CooperativeGrid(Slots& shared, double* partials) : shared_(shared), partials_(partials) {}
+  __device__ double sum(double v, int slot) const {
+    v = blockSum(v, shared_[slot]);
+    if (threadIdx.x == 0) partials_[slot * gridDim.x + blockIdx.x] = v;
+    cooperative_groups::this_grid().sync();
+    return sumOfPartials(partials_ + slot * gridDim.x, gridDim.x);
+  }
+  __device__ void sum2(double& a, double& b, int slotA, int slotB) const {
+    blockSum2(a, b, shared_[slotA], shared_[slotB]);
+    if (threadIdx.x == 0) {
+      partials_[slotA * gridDim.x + blockIdx.x] = a;
+      partials_[slotB * gridDim.x + blockIdx.x] = b;
+    }
+    cooperative_groups::this_grid().sync();
+    a = sumOfPartials(partials_ + slotA * gridDim.x, gridDim.x);
+    b = sumOfPartials(partials_ + slotB * gridDim.x, gridDim.x);
+  }
+
+ private:
+  Slots& shared_;
+  double* partials_;
+};
+
+// The solve's threads, numbered across the grid (one block: the block's threads).
+__device__ int solveThread() {
+  return static_cast<int>(blockIdx.x) * threads + static_cast<int>(threadIdx.x);
+}
+__device__ int solveThreads() { return static_cast<int>(gridDim.x) * threads; }
+
+// (A v)_row for every row, `Lanes` consecutive lanes to a row (coalesced reads of the row's
+// entries), calling use(row, value) on the row's first lane; v(j) gives the vector's entry j. Every
+// thread must call it: the loop runs the same passes in every thread (its bound is uniform), so
+// that all 32 lanes of each warp reach every shuffle. The matrix is not written during the solve
+// and goes through L2 only (__ldcg), leaving L1 to the vectors; those may have been written by
+// other threads before the last barrier, so v reads them with plain loads (made visible by the
+// barrier: __syncthreads in a block, grid.sync across the grid).
+template <int Lanes, class Vector, class Use>
+__device__ void forEachRowProduct(const SingleBlockPcgArrays& a, Vector&& v, Use&& use) {
   static_assert(Lanes >= 1 && Lanes <= lanesPerWarp && lanesPerWarp % Lanes == 0, "lanes per row");
-  constexpr int groups = threads / Lanes;
-  const int lane = threadIdx.x % Lanes;
-  const int group = threadIdx.x / Lanes;
+  const int groups = solveThreads() / Lanes;
+  const int lane = solveThread() % Lanes;
+  const int group = solveThread() / Lanes;
   for (int base = 0; base < a.rows; base += groups) {
     const int row = base + group;
     double sum = 0.0;
     if (row < a.rows) {
       const int end = __ldcg(a.rowOffsets + row + 1);
       for (int k = __ldcg(a.rowOffsets + row) + lane; k < end; k += Lanes)
-        sum += __ldcg(a.values + k) * x[__ldcg(a.columns + k)];
+        sum += __ldcg(a.values + k) * v(__ldcg(a.columns + k));
     }
     for (int m = Lanes / 2; m >= 1; m >>= 1) sum += __shfl_xor_sync(fullMask, sum, m, Lanes);
     if (lane == 0 && row < a.rows) use(row, sum);
@@ -93,30 +168,50 @@ __device__ double inverseDiagonal(const SingleBlockPcgArrays& a, int row, bool i
   return inverse;
 }
 
-// The whole solve in one block. Row ownership: the vector phases give thread t the rows t, t + 1024,
-// ... (coalesced); the products give each row to a group of Lanes threads. A thread therefore reads
-// vector entries another thread wrote in three places only, each after a barrier:
-//   residual (initial product) and A p (each iteration's product), read by the owners after the
-//   barrier of the reduction that follows the product; p and x, read by every group in the
-//   products, after the barrier that ends an iteration (p) or a reduction's (x).
-// Writes to p and x come after the barrier that ends the product that reads them (a reduction's).
-// Shared memory: slot 0 for |b|^2, p.Ap and the final |r|^2; slot 1 |r|^2 and slot 2 r.z. Between
-// two uses of one slot there is always another barrier (checked phase by phase in the comments).
-// Every early exit depends on block sums only, which every thread holds with the same bits, so the
-// whole block takes it together and no thread is left at a barrier.
-template <int Lanes>
-__global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s) {
-  __shared__ double sums[3][warps];
+// The whole solve, in one block (Sync = OneBlock) or across a cooperative grid (CooperativeGrid):
+// the same code, only the barrier and the sums differ.
+//
+// Two barriers an iteration, one per reduction. The textbook PCG has a third, after
+// p = z + beta p, before the product reads p; here the product computes the new direction itself,
+// on the fly, at every entry it reads: A p_new with p_new(j) = fma(beta, p_old(j), z(j)), the same
+// bits as the p_new(row) its row's first lane stores (the same fma), which the x update reads. So
+// the iterates are the textbook's; p_old and p_new are two arrays, exchanged every iteration, so
+// that storing p_new never races with the other rows' reads of p_old. The first iteration has
+// beta = 0 and p_old = 0: p_new = z.
+//
+// Row ownership: the vector phases give solve thread t the rows t, t + solveThreads(), ...
+// (coalesced); the products give each row to a group of Lanes threads. A thread therefore reads
+// vector entries another thread wrote only after a barrier:
+//   the initial residual (product) and A p, p_new (each iteration's product), read by the owners
+//   after the barrier of the reduction that follows the product; z and p_old, read by every group
+//   in the products, after barrier 3 or B; x, read by every group in the final residual, after
+//   barrier B (or 3, or 2 with maxIter 0: x is the warm start then).
+// And no vector is written while another thread may still read it: z, r and x are written (by
+// the owners, between barriers A and B) after barrier A, which ends the product's reads of z and
+// p_old; p_new is written in the product, which reads only z and p_old; the array p_new becomes
+// p_old at the next iteration and is written again one iteration later, after that iteration's
+// barrier A has ended its reads as p_old.
+// Sum slots (shared memory, and the grid's partials): slot 0 for |b|^2, p.Ap and the final |r|^2;
+// slot 1 |r|^2 and slot 2 r.z. Between two uses of one slot there is always another barrier
+// (checked phase by phase in the comments).
+// Every early exit depends on sums only, which every thread holds with the same bits, so the whole
+// block or grid takes it together and no thread is left at a barrier.
+template <int Lanes, class Sync>
+__global__ void __launch_bounds__(threads, 1) pcgKernel(Parameters s) {
+  __shared__ Slots slots;
+  const Sync sync(slots, s.partials);
   const SingleBlockPcgArrays& a = s.a;
   const int n = a.rows;
-  const int t = threadIdx.x;
+  const int t = solveThread();
+  const int stride = solveThreads();
+  const bool first = t == 0;  // writes the outcome
 
   double bb = 0.0;
-  for (int i = t; i < n; i += threads) bb += a.rightHandSide[i] * a.rightHandSide[i];
-  bb = blockSum(bb, sums[0]);  // barrier 1 (slot 0)
+  for (int i = t; i < n; i += stride) bb += a.rightHandSide[i] * a.rightHandSide[i];
+  bb = sync.sum(bb, 0);  // barrier 1 (slot 0)
   if (bb == 0.0) {
-    for (int i = t; i < n; i += threads) a.solution[i] = 0.0;
-    if (t == 0) {
+    for (int i = t; i < n; i += stride) a.solution[i] = 0.0;
+    if (first) {
       SingleBlockPcgOutcome o;
       o.zeroRightHandSide = 1;
       *s.outcome = o;
@@ -127,16 +222,18 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
 
   // r = b - A x0 (written by the row groups).
   double rr = 0.0;
-  forEachRowProduct<Lanes>(a, a.solution, [&](int row, double ax) {
-    const double ri = a.rightHandSide[row] - ax;
-    a.residual[row] = ri;
-    rr += ri * ri;
-  });
-  rr = blockSum(rr, sums[1]);  // barrier 2 (slot 1); after it the owners see r; slot 0 free again
+  forEachRowProduct<Lanes>(
+      a, [&](int j) { return a.solution[j]; },
+      [&](int row, double ax) {
+        const double ri = a.rightHandSide[row] - ax;
+        a.residual[row] = ri;
+        rr += ri * ri;
+      });
+  rr = sync.sum(rr, 1);  // barrier 2 (slot 1); after it the owners see r; slot 0 free again
   const double initialResidual = sqrt(rr) / bNorm;
   const double tolerance = fmax(s.tolerance, s.relTol * initialResidual);
   if (initialResidual <= tolerance) {
-    if (t == 0) {
+    if (first) {
       SingleBlockPcgOutcome o;
       o.initialResidual = initialResidual;
       o.finalResidual = initialResidual;
@@ -148,37 +245,46 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
   }
   const double threshold = fmax(tolerance * tolerance * bNorm * bNorm, DBL_MIN);
 
-  // z = M^-1 r, p = z, r.z (owners).
+  // z = M^-1 r, p_old = 0, r.z (owners).
+  double* pOld = a.direction;
+  double* pNew = s.spareDirection;
   double rz = 0.0;
-  for (int i = t; i < n; i += threads) {
+  for (int i = t; i < n; i += stride) {
     const double d = inverseDiagonal(a, i, s.identity);
     const double ri = a.residual[i];
     const double zi = d * ri;
     a.inverseDiagonal[i] = d;
     a.preconditioned[i] = zi;
-    a.direction[i] = zi;
+    pOld[i] = 0.0;
     rz += ri * zi;
   }
-  rz = blockSum(rz, sums[2]);  // barrier 3 (slot 2): p visible to every group; slot 1 free again
+  rz = sync.sum(rz, 2);  // barrier 3 (slot 2): z and p_old visible to every group; slot 1 free again
+  double beta = 0.0;
 
   int iterations = 0;
   bool converged = false;
   for (int it = 0; it < s.maxIter; ++it) {
-    // A p and p . A p (groups). p was last written before barrier 3 or the end of the last iteration.
+    // p_new = z + beta p_old (stored by each row's first lane), A p_new and p_new . A p_new (groups).
+    // z and p_old were last written before barrier 3 or the last barrier B.
+    const double* z = a.preconditioned;
+    const double* p = pOld;
+    const auto direction = [=](int j) { return fma(beta, p[j], z[j]); };
     double pq = 0.0;
-    forEachRowProduct<Lanes>(a, a.direction, [&](int row, double ap) {
+    forEachRowProduct<Lanes>(a, direction, [&](int row, double ap) {
+      const double pi = direction(row);
+      pNew[row] = pi;
       a.product[row] = ap;
-      pq += a.direction[row] * ap;
+      pq += pi * ap;
     });
-    // Barrier A (slot 0, last read right after barrier 1 or the last barrier A, with barrier 2 or B
-    // since): A p visible to the owners; every group's reads of p and x are done.
-    pq = blockSum(pq, sums[0]);
+    // Barrier A (slot 0, last used by barrier 1 or the last barrier A, with barrier 2 or B since):
+    // A p and p_new visible to the owners; every group's reads of z and p_old are done.
+    pq = sync.sum(pq, 0);
     const double alpha = rz / pq;
 
-    // x += alpha p; r -= alpha A p; z = M^-1 r; r.r and r.z (owners).
+    // x += alpha p_new; r -= alpha A p; z = M^-1 r; r.r and r.z (owners).
     double rrNew = 0.0, rzNew = 0.0;
-    for (int i = t; i < n; i += threads) {
-      a.solution[i] += alpha * a.direction[i];
+    for (int i = t; i < n; i += stride) {
+      a.solution[i] += alpha * pNew[i];
       const double ri = a.residual[i] - alpha * a.product[i];
       const double zi = a.inverseDiagonal[i] * ri;
       a.residual[i] = ri;
@@ -186,30 +292,33 @@ __global__ void __launch_bounds__(threads, 1) singleBlockPcgKernel(Parameters s)
       rrNew += ri * ri;
       rzNew += ri * zi;
     }
-    // Barrier B (slots 1 and 2, last read right after barriers 2 and 3 or after the last barrier B,
-    // with barrier A, and C, since): x visible to every group (the final residual).
-    blockSum2(rrNew, rzNew, sums[1], sums[2]);
-    if (rrNew < threshold) {  // the same in every thread: the whole block leaves
+    // Barrier B (slots 1 and 2, last used by barriers 2 and 3 or by the last barrier B, with
+    // barrier A since): z visible to every group of the next product, x to the final residual.
+    sync.sum2(rrNew, rzNew, 1, 2);
+    if (rrNew < threshold) {  // the same in every thread: the whole block or grid leaves
       converged = true;
       iterations = it;
       break;
     }
-    const double beta = rzNew / rz;
+    beta = rzNew / rz;
     rz = rzNew;
-    for (int i = t; i < n; i += threads) a.direction[i] = a.preconditioned[i] + beta * a.direction[i];
-    __syncthreads();  // barrier C: p visible to every group of the next product
+    double* const swap = pOld;
+    pOld = pNew;
+    pNew = swap;
   }
 
-  // The final residual |b - A x|, recomputed. x was last written before barrier B (left after it)
-  // or barrier C; slot 0 was last read right after barrier A (or, with maxIter 0, barrier 1), with
-  // barrier B (or 2) since.
+  // The final residual |b - A x|, recomputed. x was last written before barrier B (or is the warm
+  // start, with maxIter 0); slot 0 was last used by barrier A (or, with maxIter 0, barrier 1),
+  // with barrier B (or 2) since.
   double rf = 0.0;
-  forEachRowProduct<Lanes>(a, a.solution, [&](int row, double ax) {
-    const double ri = a.rightHandSide[row] - ax;
-    rf += ri * ri;
-  });
-  rf = blockSum(rf, sums[0]);
-  if (t == 0) {
+  forEachRowProduct<Lanes>(
+      a, [&](int j) { return a.solution[j]; },
+      [&](int row, double ax) {
+        const double ri = a.rightHandSide[row] - ax;
+        rf += ri * ri;
+      });
+  rf = sync.sum(rf, 0);
+  if (first) {
     SingleBlockPcgOutcome o;
     o.initialResidual = initialResidual;
     o.finalResidual = sqrt(rf) / bNorm;
@@ -230,12 +339,44 @@ int lanesFor(const SingleBlockPcgArrays& a) {
   return 32;
 }
 
+int laneIndex(int lanes) { return lanes == 4 ? 0 : lanes == 8 ? 1 : lanes == 16 ? 2 : 3; }
+
 // The kernel needs under 1 KiB of shared memory: the rest of the SM's 256 KiB goes to L1, which
 // then holds more of the vectors (the matrix bypasses it). A hint to the driver, set once.
-template <int Lanes>
-void preferL1() {
-  MPS_CUDA_CHECK(cudaFuncSetAttribute(singleBlockPcgKernel<Lanes>, cudaFuncAttributePreferredSharedMemoryCarveout,
+template <class Kernel>
+void preferL1(Kernel kernel) {
+  MPS_CUDA_CHECK(cudaFuncSetAttribute(kernel, cudaFuncAttributePreferredSharedMemoryCarveout,
                                       static_cast<int>(cudaSharedmemCarveoutMaxL1)));
+}
+
+// Blocks of the grid kernel that can be resident at once on the device (a cooperative launch
+// must not ask for more).
+template <class Kernel>
+int residentBlocks(Kernel kernel, int multiprocessors) {
+  int perMultiprocessor = 0;
+  MPS_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&perMultiprocessor, kernel, threads, 0));
+  return perMultiprocessor * multiprocessors;
+}
+
+template <int Lanes>
+void launch(const Parameters& p, int blocks) {
+  if (blocks == 0) {
+    pcgKernel<Lanes, OneBlock><<<1, threads>>>(p);
+    MPS_KERNEL_CHECK(pcgKernel<OneBlock>);
+    return;
+  }
+  Parameters copy = p;
+  void* arguments[] = {&copy};
+  const auto kernel = pcgKernel<Lanes, CooperativeGrid>;  // (a template-id with a comma: no macro argument)
+  MPS_CUDA_CHECK(cudaLaunchCooperativeKernel(kernel, dim3(blocks), dim3(threads), arguments, 0, nullptr));
+  MPS_KERNEL_CHECK(pcgKernel<CooperativeGrid>);
+}
+
+template <int Lanes>
+void prepare(int multiprocessors, bool cooperative, int& residentGridBlocks) {
+  preferL1(pcgKernel<Lanes, OneBlock>);
+  preferL1(pcgKernel<Lanes, CooperativeGrid>);
+  residentGridBlocks = cooperative ? residentBlocks(pcgKernel<Lanes, CooperativeGrid>, multiprocessors) : 0;
 }
 
 }  // namespace
@@ -243,38 +384,58 @@ void preferL1() {
 SingleBlockPcg::SingleBlockPcg() {
   outcome_.resize(1);
   hostOutcome_.resize(1);
-  preferL1<4>();
-  preferL1<8>();
-  preferL1<16>();
-  preferL1<32>();
+  int device = 0, cooperative = 0, multiprocessors = 0;
+  MPS_CUDA_CHECK(cudaGetDevice(&device));
+  MPS_CUDA_CHECK(cudaDeviceGetAttribute(&cooperative, cudaDevAttrCooperativeLaunch, device));
+  MPS_CUDA_CHECK(cudaDeviceGetAttribute(&multiprocessors, cudaDevAttrMultiProcessorCount, device));
+  prepare<4>(multiprocessors, cooperative != 0, residentGridBlocks_[0]);
+  prepare<8>(multiprocessors, cooperative != 0, residentGridBlocks_[1]);
+  prepare<16>(multiprocessors, cooperative != 0, residentGridBlocks_[2]);
+  prepare<32>(multiprocessors, cooperative != 0, residentGridBlocks_[3]);
+  int most = 0;
+  for (const int b : residentGridBlocks_) most = b > most ? b : most;
+  // A variant that fits nowhere (no resident block) leaves the grid unsupported.
+  cooperativeGrid_ = cooperative != 0;
+  for (const int b : residentGridBlocks_) cooperativeGrid_ = cooperativeGrid_ && b > 0;
+  if (cooperativeGrid_) partials_.resize(3 * static_cast<std::size_t>(most));
 }
 
 LinearSolveReport SingleBlockPcg::solve(const SingleBlockPcgArrays& system,
-                                        const LinearSolverSettings& settings) {
+                                        const LinearSolverSettings& settings, Launch how) {
   LinearSolveReport report;
   report.unknowns = system.rows;
+  lastBlocks_ = 0;
   if (system.rows == 0) return report;
+  if (how == Launch::cooperativeGrid && !cooperativeGrid_)
+    throw Error(
+        "single-block PCG: this device has no cooperative launch (ask cooperativeGridSupported() first)");
+  spareDirection_.resize(system.rows);
   const bool identity = settings.preconditioner == PreconditionerType::none;
-  const Parameters p{system,           settings.tolerance, settings.relTol,
-                     settings.maxIter, identity,           outcome_.data()};
-  switch (lanesFor(system)) {
+  const Parameters p{system,          spareDirection_.data(), partials_.data(), settings.tolerance,
+                     settings.relTol, settings.maxIter,       identity,         outcome_.data()};
+  const int lanes = lanesFor(system);
+  // The grid: enough blocks that every row has its group of lanes in one pass of the product (and
+  // every thread owns at most one row of the vector phases), no more than can be resident at once.
+  int blocks = 0;  // 0: one block, the plain launch
+  if (how == Launch::cooperativeGrid) {
+    const long wanted = (static_cast<long>(system.rows) * lanes + threads - 1) / threads;
+    blocks = static_cast<int>(std::min<long>(wanted, residentGridBlocks_[laneIndex(lanes)]));
+  }
+  switch (lanes) {
     case 4:
-      singleBlockPcgKernel<4><<<1, threads>>>(p);
-      MPS_KERNEL_CHECK(singleBlockPcgKernel<4>);
+      launch<4>(p, blocks);
       break;
     case 8:
-      singleBlockPcgKernel<8><<<1, threads>>>(p);
-      MPS_KERNEL_CHECK(singleBlockPcgKernel<8>);
+      launch<8>(p, blocks);
       break;
     case 16:
-      singleBlockPcgKernel<16><<<1, threads>>>(p);
-      MPS_KERNEL_CHECK(singleBlockPcgKernel<16>);
+      launch<16>(p, blocks);
       break;
     default:
-      singleBlockPcgKernel<32><<<1, threads>>>(p);
-      MPS_KERNEL_CHECK(singleBlockPcgKernel<32>);
+      launch<32>(p, blocks);
       break;
   }
+  lastBlocks_ = blocks == 0 ? 1 : blocks;
   SingleBlockPcgOutcome& o = *hostOutcome_.data();
   MPS_CUDA_CHECK(cudaMemcpyAsync(&o, outcome_.data(), sizeof o, cudaMemcpyDeviceToHost));
   MPS_CUDA_CHECK(cudaStreamSynchronize(nullptr));

@@ -1,19 +1,25 @@
 #pragma once
-// The pressure equation's PCG for small systems in one kernel launch: a single block of 1024
-// threads runs the whole solve (initial residual, iterations, final residual), so that a system of
-// a few thousand rows costs one launch and one read-back instead of six launches per iteration
-// (CudaPressureSolver's multi-kernel path is launch-bound there: issue 4). The algorithm, the
-// preconditioner, the warm start, the stopping rule and the report are those of
-// CudaPressureSolver::solve() and of Eigen's ConjugateGradient (CpuPressureSolver.cpp):
+// The pressure equation's PCG for small systems in one kernel launch, either in a single block of
+// 1024 threads or across a cooperative grid of such blocks (cudaLaunchCooperativeKernel,
+// grid.sync between phases), the same kernel code for both: the whole solve (initial residual,
+// iterations, final residual) costs one launch and one read-back instead of six launches per
+// iteration (CudaPressureSolver's multi-kernel path is launch-bound there: issue 4). The single
+// block streams the whole matrix through one SM every iteration; the grid spreads it over up to
+// one block per SM, at the price of a grid barrier (rather than __syncthreads) per reduction.
+// Two barriers an iteration in both forms (the direction update is folded into the product:
+// SingleBlockPcg.cu). The algorithm, the preconditioner, the warm start, the stopping rule and the
+// report are those of CudaPressureSolver::solve() and of Eigen's ConjugateGradient
+// (CpuPressureSolver.cpp):
 //   |b| = 0: x = 0, no iteration; initial residual |b - A x0|/|b| <= tol: no iteration;
 //   tol = max(tolerance, relTol * initial residual); stop when |r|^2 < max(tol^2 |b|^2, DBL_MIN)
 //   on the recursive residual (the iteration that converges is not counted) or after maxIter;
 //   the final residual |b - A x|/|b| recomputed; converged when stopped by the rule and the final
 //   residual is within tol (1 + 1e-6).
 //   preconditioner diagonal (and DIC, not available on the GPU): Jacobi; none: identity.
-// Only the summation order differs (block reductions here, CUB's two-stage sums there), so the
-// iteration counts agree with the other paths' to within rounding effects. Deterministic: the same
-// input gives the same bits. Plain C++ header; the kernel is in SingleBlockPcg.cu.
+// Only the summation order differs (block reductions here, and for the grid a second level over
+// the blocks' partials; CUB's two-stage sums there), so the iteration counts agree with the other
+// paths' to within rounding effects. Deterministic: the same input (and, for the grid, the same
+// number of blocks) gives the same bits. Plain C++ header; the kernel is in SingleBlockPcg.cu.
 #include "cuda/DeviceBuffer.hpp"
 #include "mps/Backend.hpp"
 #include "mps/MethodSettings.hpp"
@@ -28,7 +34,7 @@ namespace mps::cuda {
 // order of 100 GB/s that one SM draws from L2 is ~60 us, against the ~27 us an iteration of the
 // multi-kernel path costs when launch-bound. So above 16k rows the single block surely loses (and a
 // thread owns more than 16 rows); the real break-even is likely lower, and this is the constant to
-// tune with `mpsBench -gpuSmallSolver both` (bench/README.md).
+// tune with `mpsBench -gpuSmallSolver all` (bench/README.md).
 constexpr int singleBlockPcgMaxRows = 16384;
 
 // The system and the work vectors, device arrays: rowOffsets has rows + 1 entries, columns and
@@ -49,7 +55,7 @@ struct SingleBlockPcgArrays {
   double* inverseDiagonal = nullptr;
 };
 
-// What the kernel leaves for the host (written by its thread 0 at the end; read back once).
+// What the kernel leaves for the host (written by its first thread at the end; read back once).
 struct SingleBlockPcgOutcome {
   double initialResidual = 0.0;
   double finalResidual = 0.0;
@@ -62,16 +68,29 @@ struct SingleBlockPcgOutcome {
 
 class SingleBlockPcg {
  public:
-  static constexpr int threads = 1024;
+  static constexpr int threads = 1024;  // a block
+  // One block, or a cooperative grid of min(blocks resident at once, blocks that give every row
+  // its group of lanes in one pass of the product) blocks.
+  enum class Launch { singleBlock, cooperativeGrid };
 
   SingleBlockPcg();
+  // Whether the device takes cooperative launches (cudaDevAttrCooperativeLaunch) of the kernel.
+  bool cooperativeGridSupported() const { return cooperativeGrid_; }
   // Solves A x = b in one launch on the default stream and waits for it (one small copy back).
-  LinearSolveReport solve(const SingleBlockPcgArrays& system, const LinearSolverSettings& settings);
-  std::size_t memoryBytes() const { return outcome_.bytes(); }
+  // Launch::cooperativeGrid where !cooperativeGridSupported() throws.
+  LinearSolveReport solve(const SingleBlockPcgArrays& system, const LinearSolverSettings& settings,
+                          Launch launch = Launch::singleBlock);
+  int lastBlocks() const { return lastBlocks_; }  // blocks of the last solve's launch (0: none)
+  std::size_t memoryBytes() const { return outcome_.bytes() + spareDirection_.bytes() + partials_.bytes(); }
 
  private:
   DeviceBuffer<SingleBlockPcgOutcome> outcome_{"single-block PCG outcome"};
   PinnedBuffer<SingleBlockPcgOutcome> hostOutcome_{"single-block PCG outcome (host)"};
+  DeviceBuffer<double> spareDirection_{"single-block PCG second direction"};
+  DeviceBuffer<double> partials_{"cooperative PCG block partials"};
+  int residentGridBlocks_[4] = {};  // for 4, 8, 16 and 32 lanes a row
+  bool cooperativeGrid_ = false;
+  int lastBlocks_ = 0;
 };
 
 }  // namespace mps::cuda

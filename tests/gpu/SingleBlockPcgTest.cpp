@@ -1,7 +1,8 @@
-// The single-block PCG (SingleBlockPcg.hpp) against the multi-kernel GPU path and against the CPU's
-// Eigen PCG on the same systems: weighted-Laplacian matrices on a grid (SPD, with a stencil as wide
-// as MPS's, so that every lanes-per-row variant runs) and the real pressure matrix of a dam-break
-// state. All three run the same algorithm and stopping rule and differ only in summation order, so:
+// The one-launch PCG (SingleBlockPcg.hpp), in a single block and across a cooperative grid, against
+// the multi-kernel GPU path and against the CPU's Eigen PCG on the same systems: weighted-Laplacian
+// matrices on a grid (SPD, with a stencil as wide as MPS's, so that every lanes-per-row variant
+// runs) and the real pressure matrix of a dam-break state. All four run the same algorithm and
+// stopping rule and differ only in summation order, so:
 //   iteration counts within iterationSlack (rounding moves the step where |r|^2 crosses the threshold);
 //   solutions within solutionTolerance of their largest entry: each is within cond(A) * tol of the
 //   exact one, and cond(A) of these systems is below ~1e4, with tol = 1e-11 on the grids and 1e-10
@@ -123,8 +124,17 @@ HostSystem damBreakPressureSystem() {
 struct Solve {
   LinearSolveReport report;
   std::vector<double> x;
-  bool singleBlock = false;
+  cuda::SmallSystemPath path = cuda::SmallSystemPath::automatic;  // the one taken
+  int blocks = 0;                                                 // of the one-launch path's launch
 };
+
+using Path = cuda::SmallSystemPath;
+
+// The path a cooperativeGrid solve takes here: the multi-kernel loop on a device without
+// cooperative launch.
+Path cooperativeGridHere() {
+  return cuda::SingleBlockPcg().cooperativeGridSupported() ? Path::cooperativeGrid : Path::multiKernel;
+}
 
 Solve solveOnGpu(const HostSystem& s, const LinearSolverSettings& settings, cuda::SmallSystemPath path) {
   cuda::CudaPressureSolver solver(settings);
@@ -139,7 +149,8 @@ Solve solveOnGpu(const HostSystem& s, const LinearSolverSettings& settings, cuda
   cuda::copyToDevice(solver.solution(), s.guess.data(), s.guess.size() * sizeof(double));
   Solve out;
   out.report = solver.solve();
-  out.singleBlock = solver.lastSolveUsedSingleBlock();
+  out.path = solver.lastSolvePath();
+  out.blocks = solver.oneLaunchSolver().lastBlocks();
   out.x.resize(rows);
   cuda::copyToHost(out.x.data(), solver.solution(), rows * sizeof(double));
   return out;
@@ -185,66 +196,104 @@ void requireSameSolve(const Solve& a, const Solve& b, const std::string& what) {
   requireClose(a.x, b.x, solutionTolerance, what + ": solution");
 }
 
-// The single-block path, the multi-kernel path and the CPU on one system: all three agree.
-void requireAllThreeAgree(const HostSystem& s, const LinearSolverSettings& settings) {
-  const Solve single = solveOnGpu(s, settings, cuda::SmallSystemPath::singleBlock);
-  const Solve multi = solveOnGpu(s, settings, cuda::SmallSystemPath::multiKernel);
+// The single-block path, the cooperative grid, the multi-kernel path and the CPU on one system: all
+// four agree. Returns the grid's solve.
+Solve requireAllPathsAgree(const HostSystem& s, const LinearSolverSettings& settings) {
+  const Solve single = solveOnGpu(s, settings, Path::singleBlock);
+  const Solve grid = solveOnGpu(s, settings, Path::cooperativeGrid);
+  const Solve multi = solveOnGpu(s, settings, Path::multiKernel);
   const Solve cpu = solveOnCpu(s, settings);
-  REQUIRE(single.singleBlock);
-  REQUIRE_FALSE(multi.singleBlock);
-  for (const Solve* g : {&single, &multi, &cpu}) requireStoppedByTheRule(*g, settings);
+  REQUIRE(single.path == Path::singleBlock);
+  REQUIRE(single.blocks == 1);
+  REQUIRE(grid.path == cooperativeGridHere());
+  REQUIRE(multi.path == Path::multiKernel);
+  for (const Solve* g : {&single, &grid, &multi, &cpu}) requireStoppedByTheRule(*g, settings);
   REQUIRE((single.report.iterations > 0 || s.rows() == 1));  // one row: the first step is exact
   requireSameSolve(single, multi, "single block vs multi-kernel");
   requireSameSolve(single, cpu, "single block vs CPU");
+  requireSameSolve(grid, multi, "cooperative grid vs multi-kernel");
+  requireSameSolve(grid, cpu, "cooperative grid vs CPU");
+  requireSameSolve(grid, single, "cooperative grid vs single block");
+  return grid;
 }
 
 }  // namespace
 
-TEST_CASE("the single-block PCG solves grid Laplacians as the multi-kernel path and the CPU do",
-          "[gpu][pcg]") {
+TEST_CASE(
+    "the one-launch PCG, in one block and on a grid, solves grid Laplacians as the multi-kernel path and "
+    "the CPU do",
+    "[gpu][pcg]") {
   // Stencil radii 1, 3.1 (MPS's 2D Laplacian radius), 4.5 and 6.5: ~5, 29, 61 and 129 nonzeros a
-  // row, hence 4, 8, 16 and 32 lanes a row; 3,000 rows: three rows for most threads.
+  // row, hence 4, 8, 16 and 32 lanes a row; 3,000 rows: three rows for most threads of the single
+  // block, and 12 to 94 blocks of the grid (one row group a thread).
   for (const double radius : {1.0, 3.1, 4.5, 6.5}) {
     INFO("stencil radius " << radius);
     const HostSystem s = gridLaplacian(3000, 61, radius);
-    requireAllThreeAgree(s, tightSettings());
-    requireAllThreeAgree(s, tightSettings(PreconditionerType::none));
+    requireAllPathsAgree(s, tightSettings());
+    requireAllPathsAgree(s, tightSettings(PreconditionerType::none));
   }
-  // Fewer rows than threads, and a single row.
-  requireAllThreeAgree(gridLaplacian(700, 30, 3.1), tightSettings());
-  requireAllThreeAgree(gridLaplacian(1, 1, 3.1), tightSettings());
+  // Fewer rows than threads, and a single row (a grid of one block).
+  requireAllPathsAgree(gridLaplacian(700, 30, 3.1), tightSettings());
+  requireAllPathsAgree(gridLaplacian(1, 1, 3.1), tightSettings());
 }
 
-TEST_CASE("the single-block PCG gives the same bits on every run", "[gpu][pcg]") {
+TEST_CASE("the one-launch PCG gives the same bits on every run, in one block and on a grid", "[gpu][pcg]") {
   // Its sums run in a fixed order (no atomics), so a repeated solve repeats every rounding.
   const HostSystem s = gridLaplacian(5000, 70, 3.1);
-  const Solve first = solveOnGpu(s, tightSettings(), cuda::SmallSystemPath::singleBlock);
-  const Solve second = solveOnGpu(s, tightSettings(), cuda::SmallSystemPath::singleBlock);
-  REQUIRE(first.report.iterations == second.report.iterations);
-  REQUIRE(first.report.finalResidual == second.report.finalResidual);
-  REQUIRE(first.x == second.x);
+  for (const Path path : {Path::singleBlock, Path::cooperativeGrid}) {
+    const Solve first = solveOnGpu(s, tightSettings(), path);
+    const Solve second = solveOnGpu(s, tightSettings(), path);
+    REQUIRE(first.blocks == second.blocks);
+    REQUIRE(first.report.iterations == second.report.iterations);
+    REQUIRE(first.report.finalResidual == second.report.finalResidual);
+    REQUIRE(first.x == second.x);
+  }
 }
 
 TEST_CASE(
-    "the single-block PCG solves a dam break's pressure equation as the multi-kernel path and the CPU do",
+    "the one-launch PCG, in one block and on a grid, solves a dam break's pressure equation as the "
+    "multi-kernel path and the CPU do",
     "[gpu][pcg]") {
   const HostSystem s = damBreakPressureSystem();
   INFO(s.rows() << " unknowns, " << s.value.size() << " nonzeros");
   REQUIRE(s.rows() > cuda::SingleBlockPcg::threads);
   const LinearSolverSettings jacobi = tightSettings(PreconditionerType::diagonal, 1e-10);
-  requireAllThreeAgree(s, jacobi);
-  requireAllThreeAgree(s, tightSettings(PreconditionerType::none, 1e-10));
+  const Solve grid = requireAllPathsAgree(s, jacobi);
+  if (grid.path == Path::cooperativeGrid) REQUIRE(grid.blocks > 1);  // 8 lanes a row: ~16 blocks
+  requireAllPathsAgree(s, tightSettings(PreconditionerType::none, 1e-10));
 
   // A warm start (a loose solve) is used as such: fewer iterations, the same as the CPU's.
   LinearSolverSettings loose = jacobi;
   loose.tolerance = 1e-5;
   HostSystem warm = s;
   warm.guess = solveOnCpu(s, loose).x;
-  const Solve fromZero = solveOnGpu(s, jacobi, cuda::SmallSystemPath::singleBlock);
-  const Solve fromWarm = solveOnGpu(warm, jacobi, cuda::SmallSystemPath::singleBlock);
+  const Solve fromZero = solveOnGpu(s, jacobi, Path::singleBlock);
+  const Solve fromWarm = solveOnGpu(warm, jacobi, Path::singleBlock);
   REQUIRE(fromWarm.report.iterations < fromZero.report.iterations);
   REQUIRE(fromWarm.report.initialResidual < 2e-5);
   requireSameSolve(fromWarm, solveOnCpu(warm, jacobi), "warm start, single block vs CPU");
+  requireSameSolve(solveOnGpu(warm, jacobi, Path::cooperativeGrid), fromWarm,
+                   "warm start, cooperative grid vs single block");
+}
+
+TEST_CASE(
+    "the cooperative-grid PCG solves a system of 100k rows over many blocks as the multi-kernel path and "
+    "the CPU do",
+    "[gpu][pcg]") {
+  // 100,000 rows at 29 nonzeros (8 lanes a row) would want 782 blocks: the grid is capped at the
+  // blocks resident at once (one a multiprocessor: 132 on an H100), so a thread owns several rows.
+  // 100 lines of 1000: the short side, as the 128 x 128 grid of the threshold test, sets cond(A).
+  const HostSystem s = gridLaplacian(100000, 1000, 3.1);
+  const LinearSolverSettings settings = tightSettings();
+  const Solve grid = solveOnGpu(s, settings, Path::cooperativeGrid);
+  const Solve multi = solveOnGpu(s, settings, Path::multiKernel);
+  const Solve cpu = solveOnCpu(s, settings);
+  INFO(grid.blocks << " blocks");
+  REQUIRE(grid.path == cooperativeGridHere());
+  if (grid.path == Path::cooperativeGrid) REQUIRE(grid.blocks >= 16);
+  for (const Solve* g : {&grid, &multi, &cpu}) requireStoppedByTheRule(*g, settings);
+  requireSameSolve(grid, multi, "cooperative grid vs multi-kernel");
+  requireSameSolve(grid, cpu, "cooperative grid vs CPU");
 }
 
 TEST_CASE(
@@ -256,11 +305,10 @@ TEST_CASE(
     INFO(rows << " rows");
     const HostSystem s = gridLaplacian(rows, 128, 3.1);
     const LinearSolverSettings settings = tightSettings();
-    const Solve automatic = solveOnGpu(s, settings, cuda::SmallSystemPath::automatic);
-    REQUIRE(automatic.singleBlock == small);
-    const Solve other = solveOnGpu(
-        s, settings, small ? cuda::SmallSystemPath::multiKernel : cuda::SmallSystemPath::singleBlock);
-    REQUIRE(other.singleBlock == !small);
+    const Solve automatic = solveOnGpu(s, settings, Path::automatic);
+    REQUIRE(automatic.path == (small ? Path::singleBlock : Path::multiKernel));
+    const Solve other = solveOnGpu(s, settings, small ? Path::multiKernel : Path::singleBlock);
+    REQUIRE(other.path == (small ? Path::multiKernel : Path::singleBlock));
     requireStoppedByTheRule(automatic, settings);
     requireStoppedByTheRule(other, settings);
     requireSameSolve(automatic, other, "automatic vs the other path");
@@ -268,11 +316,11 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("the single-block PCG returns zero for a zero right-hand side, without iterating", "[gpu][pcg]") {
+TEST_CASE("the one-launch PCG returns zero for a zero right-hand side, without iterating", "[gpu][pcg]") {
   HostSystem s = gridLaplacian(2500, 50, 3.1);
   s.rhs.assign(s.rhs.size(), 0.0);
   s.guess.assign(s.rhs.size(), 1.5);  // a warm start that must not survive
-  for (const auto path : {cuda::SmallSystemPath::singleBlock, cuda::SmallSystemPath::multiKernel}) {
+  for (const Path path : {Path::singleBlock, Path::cooperativeGrid, Path::multiKernel}) {
     const Solve g = solveOnGpu(s, tightSettings(), path);
     REQUIRE(g.report.iterations == 0);
     REQUIRE(g.report.converged);
@@ -286,7 +334,7 @@ TEST_CASE("the single-block PCG returns zero for a zero right-hand side, without
   REQUIRE(maxAbs(cpu.x) == 0.0);
 }
 
-TEST_CASE("the single-block PCG does not iterate from a warm start that is already converged", "[gpu][pcg]") {
+TEST_CASE("the one-launch PCG does not iterate from a warm start that is already converged", "[gpu][pcg]") {
   // The warm start: a solve to 1e-13, far inside the tolerance 1e-8 (no rounding can put it outside).
   HostSystem s = gridLaplacian(4000, 64, 3.1);
   LinearSolverSettings veryTight = tightSettings();
@@ -294,29 +342,32 @@ TEST_CASE("the single-block PCG does not iterate from a warm start that is alrea
   s.guess = solveOnCpu(s, veryTight).x;
   LinearSolverSettings settings = tightSettings();
   settings.tolerance = 1e-8;
-  const Solve single = solveOnGpu(s, settings, cuda::SmallSystemPath::singleBlock);
-  const Solve multi = solveOnGpu(s, settings, cuda::SmallSystemPath::multiKernel);
+  const Solve single = solveOnGpu(s, settings, Path::singleBlock);
+  const Solve grid = solveOnGpu(s, settings, Path::cooperativeGrid);
+  const Solve multi = solveOnGpu(s, settings, Path::multiKernel);
   const Solve cpu = solveOnCpu(s, settings);
   // (Residuals this small are mostly rounding in b - A x: no comparison of their values.)
-  for (const Solve* g : {&single, &multi, &cpu}) {
+  for (const Solve* g : {&single, &grid, &multi, &cpu}) {
     REQUIRE(g->report.iterations == 0);
     REQUIRE(g->report.converged);
     REQUIRE(g->report.initialResidual <= 1e-8);
     REQUIRE(g->report.finalResidual == g->report.initialResidual);
   }
   REQUIRE(single.x == s.guess);  // untouched
+  REQUIRE(grid.x == s.guess);
   REQUIRE(multi.x == s.guess);
 }
 
-TEST_CASE("the single-block PCG stops at maxIter and reports no convergence, as the other paths",
+TEST_CASE("the one-launch PCG stops at maxIter and reports no convergence, as the other paths",
           "[gpu][pcg]") {
   const HostSystem s = gridLaplacian(5000, 70, 3.1);
   LinearSolverSettings settings = tightSettings();
   settings.maxIter = 7;
-  const Solve single = solveOnGpu(s, settings, cuda::SmallSystemPath::singleBlock);
-  const Solve multi = solveOnGpu(s, settings, cuda::SmallSystemPath::multiKernel);
+  const Solve single = solveOnGpu(s, settings, Path::singleBlock);
+  const Solve grid = solveOnGpu(s, settings, Path::cooperativeGrid);
+  const Solve multi = solveOnGpu(s, settings, Path::multiKernel);
   const Solve cpu = solveOnCpu(s, settings);
-  for (const Solve* g : {&single, &multi, &cpu}) {
+  for (const Solve* g : {&single, &grid, &multi, &cpu}) {
     REQUIRE(g->report.iterations == 7);
     REQUIRE_FALSE(g->report.converged);
     REQUIRE(g->report.finalResidual > settings.tolerance);
@@ -324,11 +375,14 @@ TEST_CASE("the single-block PCG stops at maxIter and reports no convergence, as 
   // Seven iterations of the same algorithm from the same start: equal to rounding.
   requireClose(single.x, multi.x, 1e-9, "after maxIter, single block vs multi-kernel");
   requireClose(single.x, cpu.x, 1e-9, "after maxIter, single block vs CPU");
+  requireClose(grid.x, cpu.x, 1e-9, "after maxIter, cooperative grid vs CPU");
   REQUIRE(single.report.finalResidual == Approx(cpu.report.finalResidual).epsilon(1e-8));
 
   settings.maxIter = 0;  // no iteration at all: x stays the warm start
-  const Solve none = solveOnGpu(s, settings, cuda::SmallSystemPath::singleBlock);
-  REQUIRE(none.report.iterations == 0);
-  REQUIRE_FALSE(none.report.converged);
-  REQUIRE(none.report.finalResidual == Approx(none.report.initialResidual).epsilon(1e-12));
+  for (const Path path : {Path::singleBlock, Path::cooperativeGrid}) {
+    const Solve none = solveOnGpu(s, settings, path);
+    REQUIRE(none.report.iterations == 0);
+    REQUIRE_FALSE(none.report.converged);
+    REQUIRE(none.report.finalResidual == Approx(none.report.initialResidual).epsilon(1e-12));
+  }
 }
