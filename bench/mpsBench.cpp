@@ -3,7 +3,7 @@
 // names (the step sequence of mps/StepSequence.hpp), and writes one table row per run.
 //
 //   mpsBench [-steps N] [-cpuBudget SECONDS] [-series paper|2d|3d|all] [-out FILE] [-noGpu] [-noCpu]
-//            [-gpuOrder byCell|input|both] [-gpuSmallSolver auto|on|off|both]
+//            [-gpuOrder byCell|input|both] [-gpuSmallSolver auto|on|grid|off|all]
 //
 // Series (l0 = 0.01 m, dt = 1e-3 s fixed, defaults of MethodSettings.hpp, rho 1000, nu 1e-6):
 //   paper  the paper's 2D dam breaks: water column L = H = 0.3 .. 0.7 m on a floor of 4L
@@ -13,8 +13,9 @@
 // the default), in input order, or both, one row each (the rows of the input order say so).
 // -gpuSmallSolver: which GPU PCG solves (CudaPressureSolver.hpp): by size (auto, the default: one
 // launch of a single block up to singleBlockPcgMaxRows rows, the multi-kernel loop above), the
-// single block at every size (on), the multi-kernel loop at every size (off), or both (on and off,
-// one row each, marked "PCG 1 block" and "PCG kernels"), so that the two compare in one run.
+// single block at every size (on), one launch of a cooperative grid at every size (grid), the
+// multi-kernel loop at every size (off), or all three (on, grid and off, one row each, marked
+// "PCG 1 block", "PCG grid" and "PCG kernels"), so that they compare in one run.
 // A CPU run whose time, estimated from the last CPU run of the same thread count, exceeds
 // -cpuBudget seconds (default 600) is skipped and listed as such.
 #include "DamBreakParticles.hpp"
@@ -186,15 +187,25 @@ void runCase(const Case& c, const Options& o, std::map<int, double>& cpuSecondsP
     for (const cuda::ParticleOrder order : {cuda::ParticleOrder::byCell, cuda::ParticleOrder::input}) {
       const bool input = order == cuda::ParticleOrder::input;
       if (o.gpuOrder != "both" && o.gpuOrder != (input ? "input" : "byCell")) continue;
-      for (const std::string solver : {"auto", "on", "off"}) {
-        if (o.gpuSmallSolver == "both" ? solver == "auto" : o.gpuSmallSolver != solver) continue;
+      struct SmallSolver {
+        const char* name;
+        cuda::SmallSystemPath path;
+        const char* mark;  // in the device column
+      };
+      for (const SmallSolver solver : {SmallSolver{"auto", cuda::SmallSystemPath::automatic, ""},
+                                       SmallSolver{"on", cuda::SmallSystemPath::singleBlock, " PCG 1 block"},
+                                       SmallSolver{"grid", cuda::SmallSystemPath::cooperativeGrid, " PCG grid"},
+                                       SmallSolver{"off", cuda::SmallSystemPath::multiKernel, " PCG kernels"}}) {
+        const std::string name = solver.name;
+        if (o.gpuSmallSolver == "all" ? name == "auto" : o.gpuSmallSolver != name) continue;
         cuda::CudaBackend<D> gpu(parameters, plan, s.linearSolver, order);
-        gpu.pressureSolver().setSmallSystemPath(solver == "on"    ? cuda::SmallSystemPath::singleBlock
-                                                : solver == "off" ? cuda::SmallSystemPath::multiKernel
-                                                                  : cuda::SmallSystemPath::automatic);
+        gpu.pressureSolver().setSmallSystemPath(solver.path);
         Row row = runOnce<D>(c, particles, gpu, plan, domain, o.steps);
+        // (grid on a device without cooperative launch runs the multi-kernel loop: said so.)
+        const bool fellBack = solver.path == cuda::SmallSystemPath::cooperativeGrid &&
+                              gpu.pressureSolver().lastSolvePath() != solver.path;
         row.device = cuda::deviceName() + (input ? " input order" : "") +
-                     (solver == "on" ? " PCG 1 block" : solver == "off" ? " PCG kernels" : "");
+                     (fellBack ? " PCG kernels (no coop.)" : solver.mark);
         row.threads = 0;
         emit(row);
       }
@@ -249,15 +260,15 @@ Options parse(int argc, char* argv[]) {
     else if (arg == "-gpuSmallSolver") o.gpuSmallSolver = value();
     else throw Error("unknown option " + arg +
                      " (options: -steps N -cpuBudget SECONDS -series paper|2d|3d|all -out FILE -noGpu -noCpu "
-                     "-gpuOrder byCell|input|both -gpuSmallSolver auto|on|off|both)");
+                     "-gpuOrder byCell|input|both -gpuSmallSolver auto|on|grid|off|all)");
   }
   if (o.steps < 1) throw Error("option -steps: must be >= 1");
   if (cases(o.series).empty()) throw Error("option -series: '" + o.series + "' is not one of: paper 2d 3d all");
   if (o.gpuOrder != "byCell" && o.gpuOrder != "input" && o.gpuOrder != "both")
     throw Error("option -gpuOrder: '" + o.gpuOrder + "' is not one of: byCell input both");
-  if (o.gpuSmallSolver != "auto" && o.gpuSmallSolver != "on" && o.gpuSmallSolver != "off" &&
-      o.gpuSmallSolver != "both")
-    throw Error("option -gpuSmallSolver: '" + o.gpuSmallSolver + "' is not one of: auto on off both");
+  if (o.gpuSmallSolver != "auto" && o.gpuSmallSolver != "on" && o.gpuSmallSolver != "grid" &&
+      o.gpuSmallSolver != "off" && o.gpuSmallSolver != "all")
+    throw Error("option -gpuSmallSolver: '" + o.gpuSmallSolver + "' is not one of: auto on grid off all");
   return o;
 }
 
