@@ -341,6 +341,18 @@ void CudaPressureSolver::prepareIterationGraph(const SpmvDescriptors& spmv) {
 }
 
 LinearSolveReport CudaPressureSolver::solve() {
+  lastSolvePath_ = smallSystemPath_;
+  if (lastSolvePath_ == SmallSystemPath::automatic)
+    lastSolvePath_ = rows_ <= singleBlockPcgMaxRows ? SmallSystemPath::singleBlock : SmallSystemPath::multiKernel;
+  if (lastSolvePath_ == SmallSystemPath::cooperativeGrid && !singleBlock_.cooperativeGridSupported())
+    lastSolvePath_ = SmallSystemPath::multiKernel;
+  if (lastSolvePath_ != SmallSystemPath::multiKernel)
+    return singleBlock_.solve({rows_, nonZeros_, rowOffsets_.data(), columns_.data(), values_.data(), rhs_.data(),
+                               solution_.data(), residual_.data(), preconditioned_.data(), direction_.data(),
+                               product_.data(), inverseDiagonal_.data()},
+                              settings_,
+                              lastSolvePath_ == SmallSystemPath::cooperativeGrid ? SingleBlockPcg::Launch::cooperativeGrid
+                                                                                 : SingleBlockPcg::Launch::singleBlock);
   LinearSolveReport report;
   report.unknowns = rows_;
   if (rows_ == 0) return report;
@@ -412,7 +424,8 @@ LinearSolveReport CudaPressureSolver::solve() {
 std::size_t CudaPressureSolver::memoryBytes() const {
   return rowOffsets_.bytes() + columns_.bytes() + values_.bytes() + rhs_.bytes() + solution_.bytes() +
          residual_.bytes() + preconditioned_.bytes() + direction_.bytes() + product_.bytes() +
-         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes();
+         inverseDiagonal_.bytes() + partials_.bytes() + scalars_.bytes() + spmvBuffer_.bytes() +
+         singleBlock_.memoryBytes();
 }
 
 }  // namespace mps::cuda

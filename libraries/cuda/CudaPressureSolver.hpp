@@ -22,6 +22,7 @@
 //   preconditioner diagonal: Jacobi; none: identity; DIC: not available on the GPU, Jacobi instead.
 //   solver BiCGStab: the matrix is symmetric positive definite, so PCG is used (said once).
 #include "cuda/DeviceBuffer.hpp"
+#include "cuda/SingleBlockPcg.hpp"
 #include "mps/Backend.hpp"
 #include "mps/MethodSettings.hpp"
 
@@ -36,6 +37,14 @@ namespace mps::cuda {
 struct SolverScalars;    // device-side scalars of the iteration (CudaPressureSolver.cu)
 struct PcgArrays;        // the device arrays the iteration kernels take (CudaPressureSolver.cu)
 struct SpmvDescriptors;  // the cuSPARSE descriptors of one solve (CudaPressureSolver.cu)
+
+// Which PCG solves. By size, the default: systems of at most singleBlockPcgMaxRows rows in one
+// launch of a single block (SingleBlockPcg.hpp: the same algorithm, stopping rule and report),
+// larger ones by the multi-kernel loop below. Or one path at every size: benchmarks and tests
+// compare them (singleBlock above the threshold is slow, but tells where the threshold should be).
+// cooperativeGrid: the same one-launch solve spread over a cooperative grid (SingleBlockPcg.hpp),
+// only when asked for so far; the multi-kernel loop where the device has no cooperative launch.
+enum class SmallSystemPath { automatic, singleBlock, cooperativeGrid, multiKernel };
 
 class CudaPressureSolver {
  public:
@@ -66,6 +75,11 @@ class CudaPressureSolver {
   // Iterations per captured graph, and so between two looks at the convergence flag. Even, so that
   // every graph launch starts on the same parity of the iteration (the device state is two-slot).
   static constexpr int checkInterval = 10;
+  void setSmallSystemPath(SmallSystemPath path) { smallSystemPath_ = path; }
+  SmallSystemPath smallSystemPath() const { return smallSystemPath_; }
+  // The path the last solve took (not automatic), and the one-launch solver (its lastBlocks()).
+  SmallSystemPath lastSolvePath() const { return lastSolvePath_; }
+  const SingleBlockPcg& oneLaunchSolver() const { return singleBlock_; }
 
  private:
   // What a captured iteration graph has baked into its nodes: sizes and device addresses.
@@ -98,6 +112,9 @@ class CudaPressureSolver {
   DeviceBuffer<SolverScalars> scalars_{"PCG scalars"};
   PinnedBuffer<SolverScalars> hostScalars_{"PCG scalars (host)"};
   DeviceBuffer<unsigned char> spmvBuffer_{"cuSPARSE SpMV buffer"};
+  SingleBlockPcg singleBlock_;
+  SmallSystemPath smallSystemPath_ = SmallSystemPath::automatic;
+  SmallSystemPath lastSolvePath_ = SmallSystemPath::multiKernel;
 };
 
 }  // namespace mps::cuda
