@@ -67,14 +67,52 @@ MPS_HD inline bool isFreeSurface(double n, int count, const MethodParameters<D>&
   return low && count < p.neighbourCountRatio * p.smallLattice.neighbourCount;
 }
 
-// p_hat_i = min(p_i, p_j) over pressure-carrying neighbours within the gradient radius (section 2).
+// Dry wall and dummy particles (wallsAboveSurface void). A wall that rises above the water has wall
+// and dummy particles where the fluid beside it has nothing: above the free surface the fluid's
+// neighbourhood ends, and so must the wall's, or the operators see neighbours there that the fluid
+// away from the wall does not have (the dry wall particles at p = 0, the dummies at a hydrostatic
+// pressure that turns negative above the water). In the still tank (hydrostaticLong) they pulled the
+// pressure of the second fluid row beside each wall 29 % below the rest of the row (128 against
+// 181 Pa at 0.01 s), which drove a circulation (up along the wall, inward along the surface). So a
+// wall or dummy neighbour j of i that lies more than dryMargin above the highest fluid particle i
+// sees (i included, along -g) is left out, as the void above the surface is. Without gravity, or
+// when i sees no fluid, nothing is left out.
+template <int D>
+MPS_HD inline double fluidTop(int i, const Vec<D>* x, const ParticleKind* kind, NeighbourList nb,
+                              const MethodParameters<D>& p) {
+  const double none = 1e300;
+  if (!p.voidDryWalls || norm2(p.up) == 0.0) return none;
+  bool found = isFluid(kind[i]);
+  double top = found ? dot(p.up, x[i]) : -none;
+  for (int m = nb.begin(i); m < nb.end(i); ++m) {
+    const int j = nb[m];
+    if (!isFluid(kind[j])) continue;
+    const double h = dot(p.up, x[j]);
+    if (h > top) top = h;
+    found = true;
+  }
+  return found ? top + p.dryMargin : none;
+}
+
+// Whether neighbour j is a wall or dummy particle above top (fluidTop of the particle it is seen from).
+template <int D>
+MPS_HD inline bool isDryNeighbour(int j, const Vec<D>* x, const ParticleKind* kind, double top,
+                                  const MethodParameters<D>& p) {
+  return !isFluid(kind[j]) && dot(p.up, x[j]) > top;
+}
+
+// p_hat_i = min(p_i, p_j) over pressure-carrying neighbours within the gradient radius (section 2),
+// dry wall particles left out.
 template <int D>
 MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const double* pr, const ParticleKind* kind,
-                                              NeighbourList nb, double re) {
+                                              NeighbourList nb, const MethodParameters<D>& p) {
+  const double re2 = p.small.re * p.small.re;
+  const double top = fluidTop<D>(i, x, kind, nb, p);
   double pmin = pr[i];
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
-    if (carriesPressure(kind[j]) && norm2(x[j] - x[i]) < re * re && pr[j] < pmin) pmin = pr[j];
+    if (carriesPressure(kind[j]) && norm2(x[j] - x[i]) < re2 && pr[j] < pmin && !isDryNeighbour<D>(j, x, kind, top, p))
+      pmin = pr[j];
   }
   return pmin;
 }
@@ -90,7 +128,8 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // for hydrostatic pressure on a lattice). That identity needs the whole lattice around i, so near a
 // wall the dummies always take part (without them the 2 p_i sum of the missing dummies pushes the
 // fluid into the wall). With p >= 0 every pair term is repulsive.
-//   corrected      C_i^-1 sum (p_j - p_hat_i) r_ij w / r^2,  C_i = sum w r_ij (x) r_ij / r^2
+//   corrected      C_i^-1 sum (p_j - p_i + s(r) (p_i - p_hat_i)) r_ij w / r^2,  C_i = sum w r_ij (x) r_ij / r^2
+//                  (s: the repulsion's reach, below; s = 1 is the standard bracket p_j - p_hat_i)
 // The corrected form (the gradient correction of Khayyer & Gotoh 2011, on the standard bracket) is
 // the standard one wherever the neighbourhood is the full lattice (C_i = (n0/d) I there). Its
 // consistency part (the bracket p_j - p_i) is exact for a linear pressure on any arrangement; the
@@ -101,8 +140,34 @@ MPS_HD inline double minimumNeighbourPressure(int i, const Vec<D>* x, const doub
 // (max drift 11.5 against 3.2 l0 at 1 s, dam-break front 0.046 against 0.035 after the shift). Where
 // the neighbourhood is far from full (det((d/n0) C_i) < minimumCorrectionDeterminant: the free
 // surface, a lone particle, a single column) C_i^-1 would amplify a one-sided sum against the
-// Dirichlet p = 0, so those particles keep the standard form.
+// Dirichlet p = 0, so those particles keep the standard scaling d/n0 (with the repulsion below).
+//   The repulsion's reach. In the corrected form the bracket is p_j - p_i + s(r) (p_i - p_hat_i): from
+// fluid and wall neighbours the repulsion acts on pairs closer than repulsionStart (1.415 l0: the
+// lattice's nearest and diagonal neighbours) and fades out (smoothstep) to nothing at repulsionEnd
+// (1.45 l0); dummy neighbours keep it over the whole radius (s = 1), which keeps fast fluid off the
+// walls (with s(r) for dummies too, damBreak2D at Co = 1 put a particle into the floor layer before
+// the run was stopped, and the run-up over a low far wall stayed inside; with s = 1 for wall
+// particles as well the still tank drifted 0.36 / 3.5 l0 in 20 s). Over the whole
+// gradient radius (Koshizuka's p_j - p_hat_i) the pairs at 1.45 .. 2.1 l0 make the still square
+// lattice unstable: from about 0.2 s alternate rows slide against each other and the lattice
+// rearranges everywhere, down to the floor (hydrostaticLong at 1 s: every row 0.4 .. 0.5 l0 from its
+// start, about half of it the local rearrangement). Measured at 1 s (drift mean / max, l0; sharp
+// cut-offs on every pair): reach 2.1 (as before) 0.53 / 2.59; 1.6 0.43 / 3.6; 1.5 0.20 / 3.1; 1.45
+// 0.15 / 2.0; 1.42 0.06 / 1.3; 1.2 (nearest only) 0.84 / 7.0; 1.0 (none on the lattice) 0.43 / 2.3.
+// With 1.42 the rows below the top five stay within 0.05 l0 for 20 s. The fade keeps the force continuous
+// (a sharp cut-off at 1.44 let a surface particle reach 21 m/s at 0.63 s). On the full lattice
+// sum r w / r^2 vanishes shell by shell, so the form is still the standard one there.
 constexpr double minimumCorrectionDeterminant = 0.5;
+
+// The share s(r) of the p_hat repulsion of a pair r apart (r2 = r^2): 1 up to repulsionStart, 0 from
+// repulsionEnd, smoothstep between.
+template <int D>
+MPS_HD inline double repulsionShare(double r2, const MethodParameters<D>& p) {
+  if (r2 <= p.repulsionStart * p.repulsionStart) return 1.0;
+  if (r2 >= p.repulsionEnd * p.repulsionEnd) return 0.0;
+  const double t = (sqrt(r2) - p.repulsionStart) / (p.repulsionEnd - p.repulsionStart);
+  return 1.0 - t * t * (3.0 - 2.0 * t);
+}
 
 template <int D>
 MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, const double* pHat,
@@ -111,10 +176,12 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
   const bool corrected = p.gradient == GradientModel::corrected;
   SymmetricMatrix<D> moment = SymmetricMatrix<D>::zero();
   const double re2 = p.small.re * p.small.re;
+  const double top = fluidTop<D>(i, x, kind, nb, p);
   for (int m = nb.begin(i); m < nb.end(i); ++m) {
     const int j = nb[m];
     const bool dummy = !carriesPressure(kind[j]);
     if (dummy && !p.hydrostaticDummies && p.gradient != GradientModel::antisymmetric) continue;
+    if (isDryNeighbour<D>(j, x, kind, top, p)) continue;
     const Vec<D> rij = x[j] - x[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
@@ -123,8 +190,10 @@ MPS_HD inline Vec<D> pressureGradient(int i, const Vec<D>* x, const double* pr, 
     const double pj = !dummy ? pr[j] : (p.hydrostaticDummies ? pr[i] + p.rho * dot(p.g, rij) : pr[i]);
     double bracket = 0.0;
     switch (p.gradient) {
-      case GradientModel::standard:
-      case GradientModel::corrected: bracket = pj - pHat[i]; break;
+      case GradientModel::standard: bracket = pj - pHat[i]; break;
+      case GradientModel::corrected:
+        bracket = pj - pr[i] + (dummy ? 1.0 : repulsionShare<D>(r2, p)) * (pr[i] - pHat[i]);
+        break;
       case GradientModel::CMPS: bracket = (pr[i] + pj) - (pHat[i] + (dummy ? pj : pHat[j])); break;
       case GradientModel::antisymmetric: bracket = pr[i] + pj; break;
     }
