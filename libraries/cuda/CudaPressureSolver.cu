@@ -186,14 +186,16 @@ __global__ void inverseDiagonalKernel(int rows, const int* offsets, const int* c
 // y = alpha A x + beta y, and the buffer it needs.
 void multiply(cusparseHandle_t handle, cusparseSpMatDescr_t matrix, double alpha, cusparseDnVecDescr_t x,
               double beta, cusparseDnVecDescr_t y, void* buffer) {
+  // CSR_ALG2: the algorithm cuSPARSE documents as bit-wise reproducible run to run (a restart must
+  // give the uninterrupted run's bits; with ALG1 the GPU restart test differed, H100, session 4).
   MPS_CUSPARSE_CHECK(cusparseSpMV(handle, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, x, &beta, y, CUDA_R_64F,
-                                  CUSPARSE_SPMV_CSR_ALG1, buffer));
+                                  CUSPARSE_SPMV_CSR_ALG2, buffer));
 }
 std::size_t multiplyBufferBytes(cusparseHandle_t handle, cusparseSpMatDescr_t matrix, double alpha,
                                 cusparseDnVecDescr_t x, double beta, cusparseDnVecDescr_t y) {
   std::size_t bytes = 0;
   MPS_CUSPARSE_CHECK(cusparseSpMV_bufferSize(handle, CUSPARSE_OPERATION_NON_TRANSPOSE, &alpha, matrix, x, &beta, y,
-                                             CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG1, &bytes));
+                                             CUDA_R_64F, CUSPARSE_SPMV_CSR_ALG2, &bytes));
   return bytes;
 }
 
@@ -343,7 +345,9 @@ void CudaPressureSolver::prepareIterationGraph(const SpmvDescriptors& spmv) {
 LinearSolveReport CudaPressureSolver::solve() {
   lastSolvePath_ = smallSystemPath_;
   if (lastSolvePath_ == SmallSystemPath::automatic)
-    lastSolvePath_ = rows_ <= singleBlockPcgMaxRows ? SmallSystemPath::singleBlock : SmallSystemPath::multiKernel;
+    lastSolvePath_ = rows_ <= singleBlockPcgMaxRows && singleBlock_.cooperativeGridSupported()
+                         ? SmallSystemPath::cooperativeGrid
+                         : SmallSystemPath::multiKernel;
   if (lastSolvePath_ == SmallSystemPath::cooperativeGrid && !singleBlock_.cooperativeGridSupported())
     lastSolvePath_ = SmallSystemPath::multiKernel;
   if (lastSolvePath_ != SmallSystemPath::multiKernel)

@@ -39,11 +39,11 @@ struct PcgArrays;        // the device arrays the iteration kernels take (CudaPr
 struct SpmvDescriptors;  // the cuSPARSE descriptors of one solve (CudaPressureSolver.cu)
 
 // Which PCG solves. By size, the default: systems of at most singleBlockPcgMaxRows rows in one
-// launch of a single block (SingleBlockPcg.hpp: the same algorithm, stopping rule and report),
-// larger ones by the multi-kernel loop below. Or one path at every size: benchmarks and tests
-// compare them (singleBlock above the threshold is slow, but tells where the threshold should be).
-// cooperativeGrid: the same one-launch solve spread over a cooperative grid (SingleBlockPcg.hpp),
-// only when asked for so far; the multi-kernel loop where the device has no cooperative launch.
+// launch on a cooperative grid (SingleBlockPcg.hpp: the same algorithm, stopping rule and report),
+// larger ones, and any where the device has no cooperative launch, by the multi-kernel loop below.
+// Measured on an H100 (session 4, bench/results/): the paper's 6,724-particle case 2.08 ms a step
+// with the grid, 3.40 with the multi-kernel loop, 11.9 in a single block (one SM streams the whole
+// matrix). Or one path at every size: benchmarks and tests compare them.
 enum class SmallSystemPath { automatic, singleBlock, cooperativeGrid, multiKernel };
 
 class CudaPressureSolver {

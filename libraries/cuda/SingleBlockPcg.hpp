@@ -28,13 +28,12 @@
 
 namespace mps::cuda {
 
-// Systems of at most this many rows take the single-block path (CudaPressureSolver, automatic).
-// Why 16384: one block runs on one SM, which reads the whole CSR matrix (12 bytes a nonzero) from
-// L2 at every iteration; at ~30 nonzeros a row, 16k rows are ~6 MB an iteration, which at the
-// order of 100 GB/s that one SM draws from L2 is ~60 us, against the ~27 us an iteration of the
-// multi-kernel path costs when launch-bound. So above 16k rows the single block surely loses (and a
-// thread owns more than 16 rows); the real break-even is likely lower, and this is the constant to
-// tune with `mpsBench -gpuSmallSolver all` (bench/README.md).
+// Systems of at most this many rows are solved in one launch (CudaPressureSolver, automatic: on a
+// cooperative grid). Measured on an H100 (session 4, paper series, 1.7k .. 6.7k rows, ~25 nonzeros a
+// row): the grid 1.12 .. 2.08 ms a step against the multi-kernel loop's 1.83 .. 3.40, the single
+// block 1.62 .. 11.9 (one SM streams the whole matrix from L2 every iteration: it loses from ~2k rows
+// on, and is kept for devices without cooperative launch and for comparison). Above 16384 rows the
+// grid is not measured yet (it is tested correct at 100k): tune with `mpsBench -gpuSmallSolver all`.
 constexpr int singleBlockPcgMaxRows = 16384;
 
 // The system and the work vectors, device arrays: rowOffsets has rows + 1 entries, columns and

@@ -49,6 +49,10 @@ inline std::vector<Scheme> comparisonSchemes(int dimension, double l0) {
 
   MethodSettings weak = base;
   weak.pressure = PressureModel::weaklyCompressible;
+  // The explicit equation of state needs an acoustic Courant number c dt / l0 well below 1: with the
+  // solver's 20 m/s at these tests' dt = 1e-3 s and l0 = 0.01 m it is 2, and the 20 steps blew up to
+  // ~7e4 m/s on both backends alike (H100, session 4), where the comparison measures only chaos.
+  weak.soundSpeed = 0.2 * l0 / 1e-3;
   schemes.push_back({"weakly compressible", weak});
 
   MethodSettings viscous = base;
