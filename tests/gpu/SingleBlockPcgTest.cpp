@@ -297,8 +297,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "systems up to the threshold take the single-block path, larger ones the multi-kernel path, and they "
-    "agree",
+    "systems up to the threshold take the cooperative-grid path, larger ones the multi-kernel path, and "
+    "both agree with the single block",
     "[gpu][pcg]") {
   for (const int rows : {cuda::singleBlockPcgMaxRows, cuda::singleBlockPcgMaxRows + 1}) {
     const bool small = rows <= cuda::singleBlockPcgMaxRows;
@@ -306,12 +306,13 @@ TEST_CASE(
     const HostSystem s = gridLaplacian(rows, 128, 3.1);
     const LinearSolverSettings settings = tightSettings();
     const Solve automatic = solveOnGpu(s, settings, Path::automatic);
-    REQUIRE(automatic.path == (small ? Path::singleBlock : Path::multiKernel));
-    const Solve other = solveOnGpu(s, settings, small ? Path::multiKernel : Path::singleBlock);
-    REQUIRE(other.path == (small ? Path::multiKernel : Path::singleBlock));
+    // A device without cooperative launch takes the multi-kernel path at every size.
+    REQUIRE(automatic.path == (small ? cooperativeGridHere() : Path::multiKernel));
+    const Solve single = solveOnGpu(s, settings, Path::singleBlock);
+    REQUIRE(single.path == Path::singleBlock);
     requireStoppedByTheRule(automatic, settings);
-    requireStoppedByTheRule(other, settings);
-    requireSameSolve(automatic, other, "automatic vs the other path");
+    requireStoppedByTheRule(single, settings);
+    requireSameSolve(automatic, single, "automatic vs single block");
     requireSameSolve(automatic, solveOnCpu(s, settings), "automatic vs CPU");
   }
 }
