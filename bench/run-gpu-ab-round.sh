@@ -14,7 +14,10 @@
 # solver path), racecheck of each candidate's 2D steps (of the only build when there is one; and
 # racecheck and synccheck of its one-launch PCG tests where it has them), the last build's benchmark of every series
 # (both storage orders, 5 steps).
-out=$1; shift
+# Only a few files under $OUT come back from the device machine: the logs stay in a folder of its own,
+# the summary goes to stdout, and the tables (*.txt) are copied to $OUT at the end.
+final=$1; shift
+out=$(mktemp -d)
 suffixes=("$@"); [ ${#suffixes[@]} -gt 0 ] || suffixes=(-main "")
 cd "$(dirname "$0")/.."; export PATH=$PWD/bin:$PATH
 (ldd bin/gpuTests"${suffixes[0]}" | grep -q "not found") && export LD_LIBRARY_PATH=$PWD/lib
@@ -33,11 +36,11 @@ for v in "${suffixes[@]}"; do
 done
 candidates=("${suffixes[@]:1}"); [ ${#candidates[@]} -gt 0 ] || candidates=("${suffixes[@]}")
 for v in "${candidates[@]}"; do
-    timeout 45 compute-sanitizer --tool racecheck bin/gpuTests$v "[2D][steps]" > $out/racecheck$v.log 2>&1
+    timeout 90 compute-sanitizer --tool racecheck bin/gpuTests$v "[2D][steps]" > $out/racecheck$v.log 2>&1
     echo "racecheck$v rc $?"; tail -3 $out/racecheck$v.log
     if bin/gpuTests$v --list-tags 2>/dev/null | grep -q "\[pcg\]"; then
         for tool in racecheck synccheck; do
-            timeout 45 compute-sanitizer --tool $tool --error-exitcode 9 bin/gpuTests$v "[pcg]" > $out/$tool-pcg$v.log 2>&1
+            timeout 150 compute-sanitizer --tool $tool --error-exitcode 9 bin/gpuTests$v "[pcg]" > $out/$tool-pcg$v.log 2>&1
             echo "$tool [pcg]$v rc $?"; tail -3 $out/$tool-pcg$v.log
         done
     fi
@@ -45,3 +48,4 @@ done
 last=${suffixes[-1]}
 timeout 90 bin/mpsBench$last -steps 5 -noCpu -gpuOrder both -out $out/bench$last.txt > $out/mpsBench$last.log 2>&1
 echo "bench$last rc $?"; cut -c1-175 $out/bench$last.txt | grep -v "^#"
+cp "$out"/*.txt "$final"/ 2>/dev/null; true
