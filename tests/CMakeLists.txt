@@ -10,6 +10,7 @@ function(mps_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE mpsCatchMain ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # the tests' shared helpers
   target_compile_definitions(${name} PRIVATE MPS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                              MPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   mps_warnings(${name})

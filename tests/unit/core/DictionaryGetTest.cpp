@@ -2,28 +2,16 @@
 // keys, and the message of every look-up error (file:line:column, the scoped entry, expected/found).
 #include <array>
 #include <catch2/catch.hpp>
-#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ErrorOf.hpp"
 #include "core/Dictionary.hpp"
 
 using mps::Dictionary;
+using mps::test::errorOf;
 using Words = std::vector<std::string>;
-
-namespace {
-
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const mps::Error& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
-
-}  // namespace
 
 TEST_CASE("Numbers are read as every floating and integer type", "[Dictionary]") {
   const Dictionary d = Dictionary::parse(

@@ -2,11 +2,10 @@
 // dictionary where it stands), #includeIfPresent, include cycles, and the messages naming files.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "ScratchFolder.hpp"
 #include "core/Dictionary.hpp"
 
 using mps::Dictionary;
@@ -14,32 +13,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh folder under the system's temporary folder, removed with everything in it at the end.
-class TemporaryFolder {
+// The scratch folder, with write() returning the file's path (the tests include files by path).
+class TemporaryFolder : public mps::test::ScratchFolder {
  public:
-  TemporaryFolder() {
-    std::random_device random;
-    path_ = fs::temp_directory_path() /
-            ("mpsDictionaryTest-" + std::to_string(random()) + std::to_string(random()));
-    fs::create_directories(path_);
-  }
-  ~TemporaryFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TemporaryFolder(const TemporaryFolder&) = delete;
-  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-
   fs::path write(const std::string& relative, const std::string& text) const {
-    const fs::path file = path_ / relative;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file) << text;
+    const fs::path file = *this / relative;
+    mps::test::writeText(file, text);
     return file;
   }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
 };
 
 std::string readError(const fs::path& file) {

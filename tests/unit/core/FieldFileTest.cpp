@@ -1,5 +1,6 @@
 #include "core/Error.hpp"
 #include "core/FieldFile.hpp"
+#include "ErrorOf.hpp"
 #include "ScratchFolder.hpp"
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,7 @@
 #include <random>
 
 using namespace mps;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScratchFolder;
 using mps::test::writeText;
@@ -83,15 +85,6 @@ WriteOptions exactOptions(WriteFormat format) {
 std::string header(const std::string& className, const std::string& extra = "") {
   return "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class " + className + ";\n    object f;" +
          extra + "\n}\n";
-}
-
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 }  // namespace

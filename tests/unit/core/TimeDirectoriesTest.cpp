@@ -1,10 +1,12 @@
 #include "core/Error.hpp"
 #include "core/TimeDirectories.hpp"
+#include "ErrorOf.hpp"
 #include "ScratchFolder.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace mps;
+using mps::test::errorOf;
 using mps::test::readText;
 using mps::test::ScratchFolder;
 using mps::test::writeText;
@@ -26,15 +28,6 @@ std::vector<TimeDirectory> timesNamed(const std::vector<std::string>& names) {
 std::vector<std::string> select(const std::vector<std::string>& available, const std::string& ranges,
                                 bool latestTime = false, bool noZero = false) {
   return namesOf(selectTimes(timesNamed(available), {ranges, latestTime, noZero}));
-}
-
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 FieldData scalarField(const std::string& name, std::vector<double> values) {

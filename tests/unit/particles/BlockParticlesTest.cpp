@@ -1,10 +1,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
+#include "ScratchFolder.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/TimeDirectories.hpp"
@@ -65,17 +65,12 @@ BlockRegion<D> region(RegionType type, std::array<long, D> lo, std::array<long, 
   return r;
 }
 
-std::filesystem::path freshCase(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mpsBlockParticlesTest-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir / "system");
-  return dir;
-}
-
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-}
+// A scratch case folder with an empty system/.
+struct FreshCase : mps::test::ScratchFolder {
+  explicit FreshCase(const std::string& name) : ScratchFolder(name) {
+    std::filesystem::create_directories(path() / "system");
+  }
+};
 
 }  // namespace
 
@@ -332,23 +327,24 @@ TEST_CASE("Regions without fluid, or a region that is not a dictionary, are erro
 }
 
 TEST_CASE("The initial time is written with every digit unless controlDict sets writePrecision") {
-  const auto dir = freshCase("precision");
+  const FreshCase fresh("precision");
+  const auto& dir = fresh.path();
   CHECK(initialWriteOptions(dir).precision == 17);
   CHECK(initialWriteOptions(dir).format == WriteFormat::ascii);
-  writeText(dir / "system" / "controlDict", "writeFormat binary;\nwritePrecision 8;\n");
+  mps::test::writeText(dir / "system" / "controlDict", "writeFormat binary;\nwritePrecision 8;\n");
   CHECK(initialWriteOptions(dir).precision == 8);
   CHECK(initialWriteOptions(dir).format == WriteFormat::binary);
-  writeText(dir / "system" / "controlDict", "writeFormat ascii;\nwritePrecision 40;\n");
+  mps::test::writeText(dir / "system" / "controlDict", "writeFormat ascii;\nwritePrecision 40;\n");
   CHECK_THROWS_WITH(initialWriteOptions(dir),
                     Contains("controlDict:2") && Contains("writePrecision") && Contains("between 1 and 17"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("blockParticles on a case writes 0/ that reads back as the generated particles") {
-  const auto dir = freshCase("run");
+  const FreshCase fresh("run");
+  const auto& dir = fresh.path();
   std::string dict = "dimension 2;\nspacing 0.01;\nregions\n{\n";
   for (const auto& r : columnInOpenTank) dict += r + "\n";
-  writeText(dir / "system" / "blockParticlesDict", dict + "}\n");
+  mps::test::writeText(dir / "system" / "blockParticlesDict", dict + "}\n");
   std::ostringstream log;
   runBlockParticles(dir, log);
   CHECK_THAT(log.str(), Contains("Particles: 518 (fluid 200, wall 102, dummy 216)"));
@@ -363,23 +359,22 @@ TEST_CASE("blockParticles on a case writes 0/ that reads back as the generated p
   }
   CHECK(listFields(dir / "0") == std::vector<std::string>{"U", "id", "kind", "p", "positions"});
   CHECK_THAT(log.str(), !Contains("later time folders"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("blockParticles on a case without blockParticlesDict is an error naming the file") {
-  const auto dir = freshCase("missing");
+  const FreshCase fresh("missing");
+  const auto& dir = fresh.path();
   std::ostringstream log;
   CHECK_THROWS_WITH(runBlockParticles(dir, log), Contains("blockParticlesDict"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("blockParticles warns when the case has later time folders that a restart would use") {
-  const auto dir = freshCase("later");
-  writeText(dir / "system" / "blockParticlesDict",
+  const FreshCase fresh("later");
+  const auto& dir = fresh.path();
+  mps::test::writeText(dir / "system" / "blockParticlesDict",
             "dimension 2;\nspacing 0.1;\nregions { water { type fluid; min (0 0); max (1 1); } }\n");
   std::filesystem::create_directories(dir / "0.5");
   std::ostringstream log;
   runBlockParticles(dir, log);
   CHECK_THAT(log.str(), Contains("Warning") && Contains("later time folders (0.5)"));
-  std::filesystem::remove_all(dir);
 }

@@ -44,12 +44,12 @@ std::vector<std::string> pointArrays(const std::filesystem::path& file) {
 
 TEST_CASE("toVTK writes <case>_<index>.vtp per time and a series of them", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
+  writeTimes(folder.path());
   std::ostringstream log;
-  const auto vtkDir = mps::convertToVtk(folder.dir(), {}, {}, log);
-  CHECK(vtkDir == folder.dir() / "VTK");
+  const auto vtkDir = mps::convertToVtk(folder.path(), {}, {}, log);
+  CHECK(vtkDir == folder.path() / "VTK");
   for (int k = 0; k < 3; ++k) CHECK(std::filesystem::exists(vtkDir / ("damBreak_" + std::to_string(k) + ".vtp")));
-  CHECK(mps::test::fileText(vtkDir / "damBreak.vtp.series") ==
+  CHECK(mps::test::readText(vtkDir / "damBreak.vtp.series") ==
         mps::seriesJson({{"damBreak_0.vtp", 0.0}, {"damBreak_1.vtp", 0.1}, {"damBreak_2.vtp", 0.2}}));
   CHECK(pointArrays(vtkDir / "damBreak_2.vtp") == std::vector<std::string>{"U", "id", "kind", "p"});
   CHECK_THAT(log.str(), Catch::Contains("Time = 0.1") && Catch::Contains("3 particles"));
@@ -57,18 +57,18 @@ TEST_CASE("toVTK writes <case>_<index>.vtp per time and a series of them", "") {
 
 TEST_CASE("a selected time keeps the index it has among all times, and the series merges earlier runs", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
+  writeTimes(folder.path());
   std::ostringstream log;
   mps::TimeSelection latest;
   latest.latestTime = true;
-  mps::convertToVtk(folder.dir(), latest, {}, log);
-  const auto vtkDir = folder.dir() / "VTK";
+  mps::convertToVtk(folder.path(), latest, {}, log);
+  const auto vtkDir = folder.path() / "VTK";
   CHECK(std::filesystem::exists(vtkDir / "damBreak_2.vtp"));
   CHECK_FALSE(std::filesystem::exists(vtkDir / "damBreak_0.vtp"));
   CHECK(mps::readSeries(vtkDir / "damBreak.vtp.series").size() == 1);
   mps::TimeSelection first;
   first.ranges = "0";
-  mps::convertToVtk(folder.dir(), first, {}, log);
+  mps::convertToVtk(folder.path(), first, {}, log);
   const auto series = mps::readSeries(vtkDir / "damBreak.vtp.series");
   REQUIRE(series.size() == 2);
   CHECK(series[0].name == "damBreak_0.vtp");
@@ -78,14 +78,14 @@ TEST_CASE("a selected time keeps the index it has among all times, and the serie
 
 TEST_CASE("the series lists a vtp left by an earlier run even without a series file", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
+  writeTimes(folder.path());
   std::ostringstream log;
-  mps::convertToVtk(folder.dir(), {}, {}, log);
-  std::filesystem::remove(folder.dir() / "VTK/damBreak.vtp.series");
+  mps::convertToVtk(folder.path(), {}, {}, log);
+  std::filesystem::remove(folder.path() / "VTK/damBreak.vtp.series");
   mps::TimeSelection latest;
   latest.latestTime = true;
-  mps::convertToVtk(folder.dir(), latest, {}, log);
-  const auto series = mps::readSeries(folder.dir() / "VTK/damBreak.vtp.series");
+  mps::convertToVtk(folder.path(), latest, {}, log);
+  const auto series = mps::readSeries(folder.path() / "VTK/damBreak.vtp.series");
   REQUIRE(series.size() == 3);
   CHECK(series[1].name == "damBreak_1.vtp");
   CHECK(series[1].time == 0.1);
@@ -93,32 +93,32 @@ TEST_CASE("the series lists a vtp left by an earlier run even without a series f
 
 TEST_CASE("the fields option restricts the point arrays, and positions are always the points", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
+  writeTimes(folder.path());
   std::ostringstream log;
   mps::ToVtkOptions options;
   options.fields = mps::parseFieldList("(U nonsense)");
-  mps::convertToVtk(folder.dir(), {}, options, log);
-  CHECK(pointArrays(folder.dir() / "VTK/damBreak_1.vtp") == std::vector<std::string>{"U"});
+  mps::convertToVtk(folder.path(), {}, options, log);
+  CHECK(pointArrays(folder.path() / "VTK/damBreak_1.vtp") == std::vector<std::string>{"U"});
   CHECK_THAT(log.str(), Catch::Contains("Warning: time 0.1 has no field 'nonsense'"));
 }
 
 TEST_CASE("the ascii option writes text vtp files", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
+  writeTimes(folder.path());
   std::ostringstream log;
   mps::ToVtkOptions options;
   options.encoding = mps::VtkEncoding::ascii;
-  mps::convertToVtk(folder.dir(), {}, options, log);
-  CHECK_THAT(mps::test::fileText(folder.dir() / "VTK/damBreak_0.vtp"), Catch::Contains("format=\"ascii\""));
+  mps::convertToVtk(folder.path(), {}, options, log);
+  CHECK_THAT(mps::test::readText(folder.path() / "VTK/damBreak_0.vtp"), Catch::Contains("format=\"ascii\""));
 }
 
 TEST_CASE("a time folder without positions is an error naming the positions file", "") {
   ScratchFolder folder("damBreak");
-  writeTimes(folder.dir());
-  std::filesystem::remove(folder.dir() / "0.1/positions");
+  writeTimes(folder.path());
+  std::filesystem::remove(folder.path() / "0.1/positions");
   std::ostringstream log;
-  CHECK_THROWS_WITH(mps::convertToVtk(folder.dir(), {}, {}, log),
-                    Catch::Contains((folder.dir() / "0.1/positions").string()));
+  CHECK_THROWS_WITH(mps::convertToVtk(folder.path(), {}, {}, log),
+                    Catch::Contains((folder.path() / "0.1/positions").string()));
 }
 
 TEST_CASE("field lists are read in OpenFOAM's list form or as plain words", "") {

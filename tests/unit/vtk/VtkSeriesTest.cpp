@@ -17,18 +17,18 @@ TEST_CASE("the series file is ParaView's JSON with names and exact times", "") {
 
 TEST_CASE("a series file reads back what was written", "") {
   mps::test::ScratchFolder folder("series");
-  const auto file = folder.dir() / "c.vtp.series";
+  const auto file = folder.path() / "c.vtp.series";
   std::ofstream(file) << mps::seriesJson({{"c_0.vtp", 0.0}, {"c_3.vtp", 1.0 / 3.0}});
   const auto entries = mps::readSeries(file);
   REQUIRE(entries.size() == 2);
   CHECK(entries[1].name == "c_3.vtp");
   CHECK(entries[1].time == 1.0 / 3.0);
-  CHECK(mps::readSeries(folder.dir() / "none.series").empty());
+  CHECK(mps::readSeries(folder.path() / "none.series").empty());
 }
 
 TEST_CASE("a file that is not a series is an error naming it", "") {
   mps::test::ScratchFolder folder("series");
-  const auto file = folder.dir() / "c.vtp.series";
+  const auto file = folder.path() / "c.vtp.series";
   std::ofstream(file) << "garbage";
   CHECK_THROWS_WITH(mps::readSeries(file), Catch::Contains("c.vtp.series") && Catch::Contains("not a ParaView series"));
 }

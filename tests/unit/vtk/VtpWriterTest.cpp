@@ -86,29 +86,29 @@ void checkSame(const std::vector<mps::FieldData>& fields, vtkPolyData* data) {
 TEMPLATE_TEST_CASE_SIG("a binary vtp holds the points and every field exactly", "", ((int D), D), 2, 3) {
   ScratchFolder folder("vtp");
   const auto fields = someFields<D>();
-  const auto file = folder.dir() / "a.vtp";
+  const auto file = folder.path() / "a.vtp";
   mps::writeVtp(file, fields, 0.125, mps::VtkEncoding::binary);
   checkSame(fields, readBack(file));
-  const std::string text = mps::test::fileText(file);
+  const std::string text = mps::test::readText(file);
   CHECK_THAT(text, Catch::Contains("format=\"appended\""));
   CHECK_THAT(text, Catch::Contains("encoding=\"raw\""));
   CHECK_THAT(text, Catch::Contains("vtkZLibDataCompressor"));
   CHECK_THAT(text, Catch::Contains("type=\"Int64\" Name=\"kind\""));
-  CHECK_FALSE(std::filesystem::exists(folder.dir() / "a.vtp.tmp"));
+  CHECK_FALSE(std::filesystem::exists(folder.path() / "a.vtp.tmp"));
 }
 
 TEST_CASE("an ascii vtp is text and reads back exactly", "") {
   ScratchFolder folder("vtp");
   const auto fields = someFields<3>();
-  const auto file = folder.dir() / "a.vtp";
+  const auto file = folder.path() / "a.vtp";
   mps::writeVtp(file, fields, 0.125, mps::VtkEncoding::ascii);
-  CHECK_THAT(mps::test::fileText(file), Catch::Contains("format=\"ascii\"") && !Catch::Contains("appended"));
+  CHECK_THAT(mps::test::readText(file), Catch::Contains("format=\"ascii\"") && !Catch::Contains("appended"));
   checkSame(fields, readBack(file));
 }
 
 TEST_CASE("the vtp carries the time and the legend of kind as field data", "") {
   ScratchFolder folder("vtp");
-  const auto file = folder.dir() / "a.vtp";
+  const auto file = folder.path() / "a.vtp";
   mps::writeVtp(file, someFields<2>(), 0.375, mps::VtkEncoding::binary);
   const auto data = readBack(file);
   vtkDataArray* time = data->GetFieldData()->GetArray("TimeValue");

@@ -1,7 +1,9 @@
 #pragma once
-// A fresh empty folder under the system temp directory for one test, deleted afterwards.
+// A fresh folder under the system temp directory for one test, deleted afterwards; optionally a case
+// folder of that name inside it (tools that name their output after the case need the name).
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -9,15 +11,16 @@ namespace mps::test {
 
 class ScratchFolder {
  public:
-  ScratchFolder() {
+  explicit ScratchFolder(const std::string& caseName = "") {
     std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() /
+    root_ = std::filesystem::temp_directory_path() /
             ("mpsFoamTest-" + std::to_string(seed()) + std::to_string(seed()));
+    path_ = caseName.empty() ? root_ : root_ / caseName;
     std::filesystem::create_directories(path_);
   }
   ~ScratchFolder() {
     std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
+    std::filesystem::remove_all(root_, ignored);
   }
   ScratchFolder(const ScratchFolder&) = delete;
   ScratchFolder& operator=(const ScratchFolder&) = delete;
@@ -26,6 +29,7 @@ class ScratchFolder {
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
+  std::filesystem::path root_;
   std::filesystem::path path_;
 };
 
