@@ -1,6 +1,9 @@
 #include "cpu/CpuNeighbourSearch.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <cstddef>
 
 namespace mps::cpu {
 
@@ -35,29 +38,43 @@ void CpuNeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vecto
 
   const CellIndex<D> index{grid, cellStart_.data(), cellEnd_.data(), sorted_.data()};
   const Vec<D>* xp = x.data();
+  // One sweep: each thread gathers the rows of its block of particles (sorted row by row) into its
+  // own buffer and notes their lengths; then the offsets are summed and each buffer is copied into
+  // place. (Counting first and filling second sweeps every neighbourhood twice: measured, the
+  // neighbour search was 41 % of a one-thread damBreak2D step.)
   offset_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int count = 0;
-    if (carriesPressure(kind[i])) forEachNearby<D>(i, xp, index, radius, [&count](int, const Vec<D>&) { ++count; });
-    offset_[i + 1] = count;
-  }
-  for (int i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-  index_.resize(offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (!carriesPressure(kind[i])) continue;
-    int* out = index_.data() + offset_[i];
-    int k = 0;
-    forEachNearby<D>(i, xp, index, radius, [out, &k](int j, const Vec<D>&) { out[k++] = j; });
-    std::sort(out, out + k);
+  rowsOfThread_.resize(omp_get_max_threads());
+#pragma omp parallel
+  {
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    const int begin = static_cast<int>(static_cast<long>(n) * thread / threads);
+    const int end = static_cast<int>(static_cast<long>(n) * (thread + 1) / threads);
+    std::vector<int>& rows = rowsOfThread_[thread];
+    rows.clear();
+    for (int i = begin; i < end; ++i) {
+      const std::size_t first = rows.size();
+      if (carriesPressure(kind[i])) {
+        forEachNearby<D>(i, xp, index, radius, [&rows](int j, const Vec<D>&) { rows.push_back(j); });
+        std::sort(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end());
+      }
+      offset_[i + 1] = static_cast<int>(rows.size() - first);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+      index_.resize(offset_[n]);
+    }
+    std::copy(rows.begin(), rows.end(), index_.begin() + offset_[begin]);
   }
 }
 
 template <int D>
 std::size_t CpuNeighbourSearch<D>::memoryBytes() const {
+  std::size_t rows = 0;
+  for (const std::vector<int>& r : rowsOfThread_) rows += r.capacity();
   return sizeof(int) * (keys_.capacity() + cellStart_.capacity() + cellEnd_.capacity() + sorted_.capacity() +
-                        offset_.capacity() + index_.capacity());
+                        offset_.capacity() + index_.capacity() + rows);
 }
 
 template class CpuNeighbourSearch<2>;

@@ -1,6 +1,6 @@
 #pragma once
 // The neighbour search on the CPU: cell keys, a counting sort by key, then the CSR neighbour list
-// (count, scan, fill, sort each row) over the shared cell sweep of NeighbourGrid.hpp. O(N).
+// (rows gathered per thread, sorted, scanned, copied) over the cell sweep of NeighbourGrid.hpp. O(N).
 #include "mps/NeighbourGrid.hpp"
 #include "particles/ParticleKind.hpp"
 
@@ -21,6 +21,7 @@ class CpuNeighbourSearch {
 
  private:
   std::vector<int> keys_, cellStart_, cellEnd_, sorted_, offset_, index_;
+  std::vector<std::vector<int>> rowsOfThread_;  // each thread's rows, before they are copied into index_
 };
 
 }  // namespace mps::cpu
