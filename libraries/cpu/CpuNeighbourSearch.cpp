@@ -40,8 +40,9 @@ void CpuNeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vecto
   const Vec<D>* xp = x.data();
   // One sweep: each thread gathers the rows of its block of particles (sorted row by row) into its
   // own buffer and notes their lengths; then the offsets are summed and each buffer is copied into
-  // place. (Counting first and filling second sweeps every neighbourhood twice: measured, the
-  // neighbour search was 41 % of a one-thread damBreak2D step.)
+  // place. Counting first and filling second sweeps every neighbourhood twice (the search was 41 % of
+  // a one-thread damBreak2D step; one sweep: 1.36 against 1.62 ms a step); the price is the buffers,
+  // a second copy of the list, kept from step to step.
   offset_.assign(n + 1, 0);
   rowsOfThread_.resize(omp_get_max_threads());
 #pragma omp parallel
